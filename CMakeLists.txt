@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(mpslab VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: this is a numerical code, Debug builds are 20x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MPSLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MPSLAB_BENCHMARKS "Build the Google Benchmark executables" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(MPSLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# CTest before CGAL: CGAL switches BUILD_TESTING off otherwise (dependencies.md).
+include(CTest)
+include(cmake/Dependencies.cmake)
+
+# Version and git revision, recorded in every run's summary.json.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE MPSLAB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT MPSLAB_GIT_REVISION)
+  set(MPSLAB_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(operators)
+add_subdirectory(linear_solvers)
+add_subdirectory(methods)
+add_subdirectory(experiments)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,6 @@
+# linear_solvers: one interface, a registry by name, backends Eigen, SuiteSparse, PETSc.
+file(GLOB MPSLAB_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(mpslab_linear_solvers STATIC ${MPSLAB_SOLVER_SOURCES})
+target_include_directories(mpslab_linear_solvers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpslab_linear_solvers PUBLIC Eigen3::Eigen
+                      PRIVATE mpslab_suitesparse PkgConfig::PETSC MPI::MPI_C)

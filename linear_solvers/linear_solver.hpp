@@ -1,0 +1,67 @@
+// One small interface for every PPE solver backend (design.md "Policies", PETSc KSP style).
+//
+//   compute(A, symmetry)  set-up (factorisation, preconditioner); refuses a matrix it cannot handle
+//   solve(b, x)           x holds the initial guess on entry (warm start) and the solution on exit
+//   describe()            what actually ran: method, preconditioner, tolerances (the -ksp_view habit)
+//
+// Whether a matrix is symmetric is not read off its pattern: it follows from the operator policies (method.md
+// section 2) and travels with the matrix as MatrixSymmetry. matrix_asymmetry(A) = ||A - A^T||_F / ||A||_F is the
+// numeric check for tests and debugging.
+#pragma once
+
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mpslab {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+enum class MatrixSymmetry { symmetric, general };
+
+struct LinearSolverSettings {
+  std::string name = "eigen_cg_ic";
+  double tolerance = 1e-8;                 // relative residual ||b - Ax|| / ||b||
+  int max_iterations = 10000;
+  std::vector<std::string> petsc_options;  // "-ppe_ksp_type gmres" style, prefix ppe_
+};
+
+struct SolveResult {
+  int iterations = 0;
+  double relative_residual = 0.0; // ||b - Ax|| / ||b|| measured after the solve
+  bool converged = false;
+};
+
+// Thrown by compute() when a solver cannot handle the matrix (CG or CHOLMOD on a non-symmetric matrix).
+class SolverRefusal : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+class LinearSolver {
+public:
+  virtual ~LinearSolver() = default;
+  virtual void compute(const SparseMatrix& A, MatrixSymmetry symmetry) = 0;
+  virtual SolveResult solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  virtual std::string name() const = 0;
+  virtual std::string describe() const = 0;
+};
+
+struct LinearSolverInfo {
+  std::string name;
+  std::string description;
+  bool needs_symmetric;
+};
+
+// Every registered solver, in a stable order.
+std::vector<LinearSolverInfo> linear_solver_list();
+bool is_linear_solver(const std::string& name);
+// Builds the solver named in settings; throws std::invalid_argument listing the valid names if unknown.
+std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings);
+
+double matrix_asymmetry(const SparseMatrix& A);
+
+} // namespace mpslab

@@ -1,0 +1,18 @@
+// EMPS size-weighted kernel (Toyota & Kobayashi, seed Table 1): w_ij = (L_j / L_i) w(r_ij, R_ij).
+// A large neighbour counts more; note w_ij != w_ji once sizes differ.
+#pragma once
+
+#include <string_view>
+
+namespace mpslab {
+
+struct LengthRatioWeight {
+  static constexpr std::string_view name = "length_ratio";
+  static constexpr std::string_view description = "w_ij = (L_j/L_i) w(r_ij, R_ij) (EMPS, seed Table 1)";
+  template <int D>
+  static double scale(double L_i, double L_j) {
+    return L_j / L_i;
+  }
+};
+
+} // namespace mpslab

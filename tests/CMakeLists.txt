@@ -1,0 +1,25 @@
+# One Catch2 executable per layer (the Catch2 main is linked, never compiled here), so each layer's tests
+# build against that layer alone; MPI tests live in tests/mpi.
+include(Catch)
+
+function(mpslab_layer_tests layer library)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target mpslab_${layer}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${library} Catch2::Catch2WithMain GSL::gsl)
+  target_compile_definitions(${target} PRIVATE
+    MPSLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPSLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  catch_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${layer}: ")
+endfunction()
+
+mpslab_layer_tests(operators mpslab_operators)
+mpslab_layer_tests(linear_solvers mpslab_linear_solvers)
+mpslab_layer_tests(methods mpslab_methods)
+mpslab_layer_tests(experiments mpslab_experiments)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/CMakeLists.txt)
+  add_subdirectory(mpi)
+endif()

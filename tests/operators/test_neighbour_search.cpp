@@ -1,0 +1,98 @@
+// Neighbour search against brute force: one size, two sizes (ratio 5 and 10), 2D and 3D, particles on cell
+// borders, uniform and averaged radii. The neighbour sets must be identical.
+#include "operators/averaged_radius.hpp"
+#include "operators/length_ratio_weight.hpp"
+#include "operators/neighbour_list.hpp"
+#include "operators/no_weight_scaling.hpp"
+#include "operators/uniform_radius.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <set>
+#include <utility>
+
+using namespace mpslab;
+
+namespace {
+
+template <int D>
+ParticleCloud<D> random_cloud(std::size_t n, double small, double ratio, double large_fraction, unsigned seed,
+                              bool on_cell_borders) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ParticleCloud<D> cloud;
+  const double box = small * std::pow(static_cast<double>(n), 1.0 / D);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec<D> x = Vec<D>::Zero();
+    for (int k = 0; k < D; ++k) {
+      x[k] = u(rng) * box;
+      // Snap some coordinates onto multiples of the radius (cell borders of the uniform grid).
+      if (on_cell_borders && i % 3 == 0) x[k] = std::round(x[k] / (2.1 * small)) * 2.1 * small;
+    }
+    const double L = u(rng) < large_fraction ? small * ratio : small;
+    cloud.add(ParticleKind::fluid, L, 1000.0, x);
+  }
+  return cloud;
+}
+
+template <class R, int D>
+std::set<std::pair<int, int>> brute_force(const ParticleCloud<D>& cloud, const NeighbourParams& p) {
+  std::set<std::pair<int, int>> out;
+  const double re = std::max(p.re_n, p.re_lap);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    for (std::size_t j = 0; j < cloud.size(); ++j) {
+      if (i == j) continue;
+      const double d = (cloud.position[j] - cloud.position[i]).norm();
+      if (d > 0.0 && d < R::radius(re, cloud.diameter[i], cloud.diameter[j], p.l0))
+        out.emplace(static_cast<int>(i), j);
+    }
+  return out;
+}
+
+template <class R, int D>
+void check_against_brute_force(const ParticleCloud<D>& cloud, const NeighbourParams& p) {
+  NeighbourList<D> list;
+  build_neighbour_list<R, NoWeightScaling>(cloud, p, list);
+  std::set<std::pair<int, int>> found;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    for (const auto& pair : list.of(i)) {
+      found.emplace(static_cast<int>(i), pair.j);
+      ++total;
+    }
+  const auto expected = brute_force<R>(cloud, p);
+  REQUIRE(total == found.size()); // no pair listed twice
+  REQUIRE(found == expected);
+}
+
+} // namespace
+
+TEMPLATE_TEST_CASE("neighbour search equals brute force", "[neighbours]", UniformRadius, AveragedRadius) {
+  const NeighbourParams p{2.1, 3.1, 0.01};
+  SECTION("2D one size") { check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 1.0, 0.0, 1, false), p); }
+  SECTION("2D one size, on cell borders") {
+    check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 1.0, 0.0, 2, true), p);
+  }
+  SECTION("2D ratio 5") { check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 5.0, 0.05, 3, true), p); }
+  SECTION("2D ratio 10") { check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 10.0, 0.02, 4, true), p); }
+  SECTION("3D one size") { check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 1.0, 0.0, 5, true), p); }
+  SECTION("3D ratio 5") { check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 5.0, 0.05, 6, false), p); }
+  SECTION("3D ratio 10") { check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 10.0, 0.02, 7, true), p); }
+}
+
+TEST_CASE("stored weights follow the radius and weight policies", "[neighbours]") {
+  ParticleCloud<2> cloud;
+  cloud.add(ParticleKind::fluid, 0.005, 1000.0, Vec<2>(0.0, 0.0));
+  cloud.add(ParticleKind::soil, 0.025, 2650.0, Vec<2>(0.02, 0.0));
+  const NeighbourParams p{2.1, 3.1, 0.005};
+  NeighbourList<2> list;
+  build_neighbour_list<AveragedRadius, LengthRatioWeight>(cloud, p, list);
+  REQUIRE(list.of(0).size() == 1);
+  const auto& pair = list.of(0)[0];
+  const double R_n = 2.1 / 2 * (0.005 + 0.025);
+  CHECK(pair.w_n_raw == Approx(R_n / 0.02 - 1.0));
+  CHECK(pair.w_n == Approx(5.0 * (R_n / 0.02 - 1.0)));
+  CHECK(list.of(1)[0].w_n == Approx(0.2 * (R_n / 0.02 - 1.0)));
+  CHECK(pair.r.x() == Approx(0.02));
+}
