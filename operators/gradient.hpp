@@ -1,0 +1,45 @@
+// The pressure-gradient operator: one template on its own gradient policy (classic_gradient.hpp,
+// directional_gradient.hpp, cmps_gradient.hpp), a particle loop over the stored pairs.
+#pragma once
+
+#include "operators/neighbour_list.hpp"
+#include "operators/particle_cloud.hpp"
+#include "operators/particle_loop.hpp"
+#include "operators/reference_values.hpp"
+
+#include <algorithm>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+namespace mpslab {
+
+// p^_i = min(p_i, min_j p_j) over the neighbours within re_n (w_n > 0) that are not dummy
+// particles.
+template <int D>
+void minimum_neighbour_pressure(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
+                                std::type_identity_t<std::span<const double>> p,
+                                std::type_identity_t<std::span<double>> p_hat) {
+  for_each_particle(list.size(), [&](std::size_t i) {
+    double m = p[i];
+    for (const auto& pair : list.of(i))
+      if (pair.w_n > 0.0 && cloud.kind[pair.j] != ParticleKind::dummy)
+        m = std::min(m, p[pair.j]);
+    p_hat[i] = m;
+  });
+}
+
+template <class Gradient, int D>
+void pressure_gradient(const Gradient& policy, const ParticleCloud<D>& cloud,
+                       const NeighbourList<D>& list, const ReferenceValues& ref,
+                       std::type_identity_t<std::span<const double>> p,
+                       std::type_identity_t<std::span<Vec<D>>> grad) {
+  std::vector<double> p_hat(list.size());
+  minimum_neighbour_pressure<D>(cloud, list, p, p_hat);
+  const std::span<const double> p_min(p_hat);
+  for_each_particle(list.size(), [&](std::size_t i) {
+    grad[i] = policy.template at<D>(i, list.of(i), p, p_min, ref);
+  });
+}
+
+} // namespace mpslab

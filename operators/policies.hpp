@@ -1,0 +1,153 @@
+// The operator policies of method.md section 2, one std::variant per axis (the registry), and what
+// the MPS step needs to use them. Each alternative lives in its own header with its formula and
+// reference.
+//
+//   axis          names                                                    applied in
+//   radius        uniform, averaged                                        build_neighbour_list
+//   (with weight) weight        none, length_ratio, volume_ratio build_neighbour_list (with radius)
+//   gradient      classic, directional, cmps                               pressure_gradient
+//   (gradient.hpp) divergence    classic, directional divergence           (divergence.hpp)
+//   laplacian     classic, instantaneous                                   laplacian,
+//   laplacian_coefficients free_surface  number_density, area, area_scaled, neighbour_count,
+//   detect_free_surface  (free_surface.hpp)
+//                 alpha_shape
+//
+// Use: build the list once per step (one visit on radius x weight, which are applied together),
+// then visit each phase's own variant once, e.g.
+//   std::visit([&](const auto& g) { pressure_gradient(g, cloud, list, ref, p, grad); },
+//   policies.gradient);
+// Never visit all axes at once (design.md "Policies").
+#pragma once
+
+#include "operators/averaged_radius.hpp"
+#include "operators/length_ratio_weight.hpp"
+#include "operators/no_weight_scaling.hpp"
+#include "operators/uniform_radius.hpp"
+#include "operators/volume_ratio_weight.hpp"
+
+#include "operators/classic_gradient.hpp"
+#include "operators/cmps_gradient.hpp"
+#include "operators/directional_gradient.hpp"
+#include "operators/gradient.hpp"
+
+#include "operators/classic_divergence.hpp"
+#include "operators/directional_divergence.hpp"
+#include "operators/divergence.hpp"
+
+#include "operators/classic_laplacian.hpp"
+#include "operators/instantaneous_laplacian.hpp"
+#include "operators/laplacian.hpp"
+
+#include "operators/alpha_shape_surface.hpp"
+#include "operators/area_scaled_surface.hpp"
+#include "operators/area_surface.hpp"
+#include "operators/free_surface.hpp"
+#include "operators/neighbour_count_surface.hpp"
+#include "operators/number_density_surface.hpp"
+
+#include "operators/neighbour_list.hpp"
+#include "operators/number_density.hpp"
+#include "operators/policy_registry.hpp"
+#include "operators/reference_values.hpp"
+
+#include <string_view>
+#include <tuple>
+#include <variant>
+#include <vector>
+
+namespace mpslab {
+
+using RadiusPolicy = std::variant<UniformRadius, AveragedRadius>;
+using WeightPolicy = std::variant<NoWeightScaling, LengthRatioWeight, VolumeRatioWeight>;
+using GradientPolicy = std::variant<ClassicGradient, DirectionalGradient, CmpsGradient>;
+using DivergencePolicy = std::variant<ClassicDivergence, DirectionalDivergence>;
+using LaplacianPolicy = std::variant<ClassicLaplacian, InstantaneousLaplacian>;
+using FreeSurfacePolicy = std::variant<NumberDensitySurface, AreaSurface, AreaScaledSurface,
+                                       NeighbourCountSurface, AlphaShapeSurface>;
+
+// The same alternatives as type lists, for TEMPLATE_LIST_TEST_CASE and benchmarks.
+template <class Variant>
+struct policy_types;
+template <class... P>
+struct policy_types<std::variant<P...>> {
+  using type = std::tuple<P...>;
+};
+template <class Variant>
+using policy_types_t = typename policy_types<Variant>::type;
+
+// One choice per axis; the defaults are classic MPS (Koshizuka & Oka 1996) with the textbook radii.
+struct OperatorPolicies {
+  RadiusPolicy radius = UniformRadius{};
+  WeightPolicy weight = NoWeightScaling{};
+  GradientPolicy gradient = ClassicGradient{};
+  DivergencePolicy divergence = ClassicDivergence{};
+  LaplacianPolicy laplacian = ClassicLaplacian{};
+  FreeSurfacePolicy free_surface = NumberDensitySurface{};
+  NeighbourParams neighbours; // re_n, re_lap, l0
+};
+
+// Sets one key of the [policies] table / `--policy key=value`:
+//   radius, weight, gradient, divergence, laplacian, free_surface   a policy name of that axis
+//   re_n, re_lap                                                     radii in diameters (> 0)
+//   beta          threshold of free_surface = number_density (0 < beta)
+//   area_c        c' of free_surface = area or area_scaled
+//   count_ratio   ratio of free_surface = neighbour_count
+//   alpha_radius  radius in l0 of free_surface = alpha_shape
+// A threshold key for a test that is not the chosen one is an error (it would be silently unused),
+// so set free_surface first. Throws std::invalid_argument naming the key and the valid names or
+// values.
+void set_operator_policy(OperatorPolicies& policies, std::string_view key, std::string_view value);
+
+// Every axis with its alternatives, for `mpslab list`.
+struct OperatorPolicyAxis {
+  std::string_view axis;
+  std::vector<PolicyInfo> policies;
+};
+std::vector<OperatorPolicyAxis> operator_policy_axes();
+
+// Whether the pressure Poisson matrix of this policy set is symmetric (method.md section 2): only
+// the classic Laplacian with the uniform radius and no size weight gives w_ij = w_ji and one
+// normalisation, i.e. a symmetric matrix (provided the assembly keeps the row coefficient c_i out
+// of the matrix, or all c_i are equal: soil particles with their own reference values have their
+// own c_i, so divide row i by c_i). Anything else: general.
+bool ppe_matrix_symmetric(const RadiusPolicy& radius, const WeightPolicy& weight,
+                          const LaplacianPolicy& laplacian);
+
+// The neighbour list and the reference values with the run-time radius and weight policies (one
+// visit on the two axes that are applied together; 6 instantiations, compiled once in
+// neighbour_list.cpp / reference_values.cpp).
+template <int D>
+void build_neighbour_list(const RadiusPolicy& radius, const WeightPolicy& weight,
+                          const ParticleCloud<D>& cloud, const NeighbourParams& params,
+                          NeighbourList<D>& list) {
+  std::visit(
+      [&](const auto& r, const auto& s) {
+        build_neighbour_list<std::remove_cvref_t<decltype(r)>, std::remove_cvref_t<decltype(s)>>(
+            cloud, params, list);
+      },
+      radius, weight);
+}
+
+template <int D>
+ReferenceValues reference_values(const RadiusPolicy& radius, const WeightPolicy& weight,
+                                 const ParticleCloud<D>& cloud, const NeighbourParams& params) {
+  return std::visit(
+      [&](const auto& r, const auto& s) {
+        return reference_values<std::remove_cvref_t<decltype(r)>, std::remove_cvref_t<decltype(s)>>(
+            cloud, params);
+      },
+      radius, weight);
+}
+
+template <int D>
+ReferenceValue lattice_reference_value(const RadiusPolicy& radius, const WeightPolicy& weight,
+                                       const NeighbourParams& params, double L) {
+  return std::visit(
+      [&](const auto& r, const auto& s) {
+        return lattice_reference_value<std::remove_cvref_t<decltype(r)>,
+                                       std::remove_cvref_t<decltype(s)>, D>(params, L);
+      },
+      radius, weight);
+}
+
+} // namespace mpslab
