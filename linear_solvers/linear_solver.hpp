@@ -62,6 +62,10 @@ bool is_linear_solver(const std::string& name);
 // Builds the solver named in settings; throws std::invalid_argument listing the valid names if unknown.
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings);
 
+// ||A - A^T||_F / ||A||_F (0 for a zero matrix). O(nnz); for tests and the debug check.
 double matrix_asymmetry(const SparseMatrix& A);
+
+// ||b - A x||_2 / ||b||_2, with the convention 0 for b = 0 and x = 0 (and ||Ax|| otherwise).
+double relative_residual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
 
 } // namespace mpslab
