@@ -1,4 +1,5 @@
-// Factories of the backends, one per .cpp file; registry.cpp lists them by name. Internal to linear_solvers/.
+// Factories of the backends, one per .cpp file; registry.cpp lists them by name. Internal to
+// linear_solvers/.
 #pragma once
 
 #include "linear_solvers/linear_solver.hpp"

@@ -1,7 +1,7 @@
-// CHOLMOD supernodal Cholesky A = L L^T (Chen, Davis, Hager & Rajamanickam 2008, ACM TOMS 35(3)), SuiteSparse
-// 5.12 through Eigen's CholmodSupport, for the symmetric positive definite classic PPE. The fill-reducing ordering
-// is CHOLMOD's default choice (AMD, or METIS/NESDIS when they give less fill); describe() reports the one used.
-// A matrix declared general is refused at compute().
+// CHOLMOD supernodal Cholesky A = L L^T (Chen, Davis, Hager & Rajamanickam 2008, ACM TOMS 35(3)),
+// SuiteSparse 5.12 through Eigen's CholmodSupport, for the symmetric positive definite classic PPE.
+// The fill-reducing ordering is CHOLMOD's default choice (AMD, or METIS/NESDIS when they give less
+// fill); describe() reports the one used. A matrix declared general is refused at compute().
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/solver_support.hpp"
 
@@ -14,14 +14,22 @@ using ColumnMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 std::string ordering_name(int ordering) {
   switch (ordering) {
-  case CHOLMOD_NATURAL: return "natural";
-  case CHOLMOD_GIVEN: return "given";
-  case CHOLMOD_AMD: return "AMD";
-  case CHOLMOD_METIS: return "METIS";
-  case CHOLMOD_NESDIS: return "NESDIS";
-  case CHOLMOD_COLAMD: return "COLAMD";
-  case CHOLMOD_POSTORDERED: return "postordered";
-  default: return "unknown";
+  case CHOLMOD_NATURAL:
+    return "natural";
+  case CHOLMOD_GIVEN:
+    return "given";
+  case CHOLMOD_AMD:
+    return "AMD";
+  case CHOLMOD_METIS:
+    return "METIS";
+  case CHOLMOD_NESDIS:
+    return "NESDIS";
+  case CHOLMOD_COLAMD:
+    return "COLAMD";
+  case CHOLMOD_POSTORDERED:
+    return "postordered";
+  default:
+    return "unknown";
   }
 }
 

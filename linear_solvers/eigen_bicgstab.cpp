@@ -1,7 +1,8 @@
-// Eigen's BiCGSTAB (van der Vorst 1992; Saad 2003, alg. 7.7) for general (non-symmetric, e.g. EMPS) PPE matrices,
-// with two preconditioners:
+// Eigen's BiCGSTAB (van der Vorst 1992; Saad 2003, alg. 7.7) for general (non-symmetric, e.g. EMPS)
+// PPE matrices, with two preconditioners:
 //   eigen_bicgstab_jacobi  diagonal (Jacobi) scaling
-//   eigen_bicgstab_ilut    Eigen's IncompleteLUT, Saad's dual-threshold ILUT (Saad 1994; Saad 2003, sec. 10.4)
+//   eigen_bicgstab_ilut    Eigen's IncompleteLUT, Saad's dual-threshold ILUT (Saad 1994; Saad 2003,
+//   sec. 10.4)
 // Stopping test: the true relative residual ||b - Ax|| / ||b|| (solver_support.hpp).
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/solver_support.hpp"
@@ -13,7 +14,8 @@
 namespace mpslab {
 namespace {
 
-// ILUT(tau, p): entries below tau * ||row|| are dropped, each row of L and U keeps at most p * (nnz of the row of A).
+// ILUT(tau, p): entries below tau * ||row|| are dropped, each row of L and U keeps at most p * (nnz
+// of the row of A).
 constexpr double ilut_drop_tolerance = 1e-4;
 constexpr int ilut_fill_factor = 10;
 
@@ -48,9 +50,9 @@ public:
   std::string name() const override { return name_; }
 
   std::string describe() const override {
-    return "Eigen BiCGSTAB, preconditioner " + preconditioner_ + ", stop at true ||b-Ax||/||b|| <= " +
-           detail::format_double(settings_.tolerance) + ", max " +
-           std::to_string(settings_.max_iterations) + " iterations, up to " +
+    return "Eigen BiCGSTAB, preconditioner " + preconditioner_ +
+           ", stop at true ||b-Ax||/||b|| <= " + detail::format_double(settings_.tolerance) +
+           ", max " + std::to_string(settings_.max_iterations) + " iterations, up to " +
            std::to_string(detail::max_true_residual_restarts) + " restarts on the true residual";
   }
 

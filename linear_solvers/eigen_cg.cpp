@@ -1,9 +1,11 @@
-// Eigen's preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003, "Iterative Methods for Sparse
-// Linear Systems", alg. 9.1) for the symmetric positive definite classic PPE, with two preconditioners:
+// Eigen's preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003, "Iterative
+// Methods for Sparse Linear Systems", alg. 9.1) for the symmetric positive definite classic PPE,
+// with two preconditioners:
 //   eigen_cg_jacobi  diagonal (Jacobi) scaling
-//   eigen_cg_ic      Eigen's IncompleteCholesky: Lin & More (1999) with AMD ordering and diagonal shifts
-// CG needs a symmetric matrix: a matrix declared general is refused at compute(). Stopping test: the true
-// relative residual ||b - Ax|| / ||b|| (solver_support.hpp).
+//   eigen_cg_ic      Eigen's IncompleteCholesky: Lin & More (1999) with AMD ordering and diagonal
+//   shifts
+// CG needs a symmetric matrix: a matrix declared general is refused at compute(). Stopping test:
+// the true relative residual ||b - Ax|| / ||b|| (solver_support.hpp).
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/solver_support.hpp"
 
@@ -49,7 +51,8 @@ public:
   }
 
 private:
-  using Solver = Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner>;
+  using Solver =
+      Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner>;
   LinearSolverSettings settings_;
   std::string name_;
   std::string preconditioner_;
@@ -66,9 +69,10 @@ std::unique_ptr<LinearSolver> make_eigen_cg_jacobi(const LinearSolverSettings& s
 }
 
 std::unique_ptr<LinearSolver> make_eigen_cg_ic(const LinearSolverSettings& settings) {
-  return std::make_unique<
-      EigenConjugateGradient<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>(
-      settings, "eigen_cg_ic", "IncompleteCholesky (Lin & More 1999, AMD ordering, initial shift 1e-3)");
+  return std::make_unique<EigenConjugateGradient<
+      Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>(
+      settings, "eigen_cg_ic",
+      "IncompleteCholesky (Lin & More 1999, AMD ordering, initial shift 1e-3)");
 }
 
 } // namespace mpslab

@@ -2,11 +2,12 @@
 //
 //   compute(A, symmetry)  set-up (factorisation, preconditioner); refuses a matrix it cannot handle
 //   solve(b, x)           x holds the initial guess on entry (warm start) and the solution on exit
-//   describe()            what actually ran: method, preconditioner, tolerances (the -ksp_view habit)
+//   describe()            what actually ran: method, preconditioner, tolerances (the -ksp_view
+//   habit)
 //
-// Whether a matrix is symmetric is not read off its pattern: it follows from the operator policies (method.md
-// section 2) and travels with the matrix as MatrixSymmetry. matrix_asymmetry(A) = ||A - A^T||_F / ||A||_F is the
-// numeric check for tests and debugging.
+// Whether a matrix is symmetric is not read off its pattern: it follows from the operator policies
+// (method.md section 2) and travels with the matrix as MatrixSymmetry. matrix_asymmetry(A) = ||A -
+// A^T||_F / ||A||_F is the numeric check for tests and debugging.
 #pragma once
 
 #include <Eigen/SparseCore>
@@ -24,9 +25,9 @@ enum class MatrixSymmetry { symmetric, general };
 
 struct LinearSolverSettings {
   std::string name = "eigen_cg_ic";
-  double tolerance = 1e-8;                 // relative residual ||b - Ax|| / ||b||
+  double tolerance = 1e-8; // relative residual ||b - Ax|| / ||b||
   int max_iterations = 10000;
-  std::vector<std::string> petsc_options;  // "-ppe_ksp_type gmres" style, prefix ppe_
+  std::vector<std::string> petsc_options; // "-ppe_ksp_type gmres" style, prefix ppe_
 };
 
 struct SolveResult {
@@ -35,7 +36,8 @@ struct SolveResult {
   bool converged = false;
 };
 
-// Thrown by compute() when a solver cannot handle the matrix (CG or CHOLMOD on a non-symmetric matrix).
+// Thrown by compute() when a solver cannot handle the matrix (CG or CHOLMOD on a non-symmetric
+// matrix).
 class SolverRefusal : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
@@ -59,7 +61,8 @@ struct LinearSolverInfo {
 // Every registered solver, in a stable order.
 std::vector<LinearSolverInfo> linear_solver_list();
 bool is_linear_solver(const std::string& name);
-// Builds the solver named in settings; throws std::invalid_argument listing the valid names if unknown.
+// Builds the solver named in settings; throws std::invalid_argument listing the valid names if
+// unknown.
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings);
 
 // ||A - A^T||_F / ||A||_F (0 for a zero matrix). O(nnz); for tests and the debug check.

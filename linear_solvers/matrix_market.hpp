@@ -1,11 +1,13 @@
-// Matrix Market exchange format (Boisvert, Pozo & Remington 1996, https://math.nist.gov/MatrixMarket/formats.html):
-// a PPE system written here opens in outside tools (scipy.io.mmread, PETSc, Julia), and systems dumped by the MPS
-// step are read back by the tests and the solver-comparison experiment.
+// Matrix Market exchange format (Boisvert, Pozo & Remington 1996,
+// https://math.nist.gov/MatrixMarket/formats.html): a PPE system written here opens in outside
+// tools (scipy.io.mmread, PETSc, Julia), and systems dumped by the MPS step are read back by the
+// tests and the solver-comparison experiment.
 //
-//   matrix: "coordinate real general" (or "symmetric" on reading: the lower triangle is mirrored), 1-based
-//   vector: "array real general", one value per line
-// The symmetry written in the header is the *declared* MatrixSymmetry: write_matrix_market never drops entries, it
-// writes "symmetric" only as a comment line "% mpslab symmetry: symmetric" so the matrix stays complete.
+//   matrix: "coordinate real general" (or "symmetric" on reading: the lower triangle is mirrored),
+//   1-based vector: "array real general", one value per line
+// The symmetry written in the header is the *declared* MatrixSymmetry: write_matrix_market never
+// drops entries, it writes "symmetric" only as a comment line "% mpslab symmetry: symmetric" so the
+// matrix stays complete.
 #pragma once
 
 #include "linear_solvers/linear_solver.hpp"

@@ -1,5 +1,5 @@
-// Registry of linear solvers: name -> factory (PETSc KSP style). One line per backend; the descriptions show in
-// `mpslab list`. An unknown name is an error that lists the valid names.
+// Registry of linear solvers: name -> factory (PETSc KSP style). One line per backend; the
+// descriptions show in `mpslab list`. An unknown name is an error that lists the valid names.
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/linear_solver.hpp"
 
@@ -17,16 +17,17 @@ struct RegistryEntry {
 };
 
 constexpr std::array registry{
-    RegistryEntry{"eigen_cg_jacobi", "Eigen conjugate gradients, Jacobi preconditioner (symmetric only)",
-                  true, make_eigen_cg_jacobi},
-    RegistryEntry{"eigen_cg_ic", "Eigen conjugate gradients, incomplete Cholesky (symmetric only)", true,
-                  make_eigen_cg_ic},
+    RegistryEntry{"eigen_cg_jacobi",
+                  "Eigen conjugate gradients, Jacobi preconditioner (symmetric only)", true,
+                  make_eigen_cg_jacobi},
+    RegistryEntry{"eigen_cg_ic", "Eigen conjugate gradients, incomplete Cholesky (symmetric only)",
+                  true, make_eigen_cg_ic},
     RegistryEntry{"eigen_bicgstab_jacobi", "Eigen BiCGSTAB, Jacobi preconditioner", false,
                   make_eigen_bicgstab_jacobi},
-    RegistryEntry{"eigen_bicgstab_ilut", "Eigen BiCGSTAB, incomplete LU with threshold (ILUT)", false,
-                  make_eigen_bicgstab_ilut},
-    RegistryEntry{"cholmod", "SuiteSparse CHOLMOD supernodal Cholesky, direct (symmetric only)", true,
-                  make_cholmod},
+    RegistryEntry{"eigen_bicgstab_ilut", "Eigen BiCGSTAB, incomplete LU with threshold (ILUT)",
+                  false, make_eigen_bicgstab_ilut},
+    RegistryEntry{"cholmod", "SuiteSparse CHOLMOD supernodal Cholesky, direct (symmetric only)",
+                  true, make_cholmod},
     RegistryEntry{"umfpack", "SuiteSparse UMFPACK multifrontal LU, direct", false, make_umfpack},
 };
 
@@ -41,7 +42,8 @@ std::vector<LinearSolverInfo> linear_solver_list() {
 
 bool is_linear_solver(const std::string& name) {
   for (const auto& entry : registry)
-    if (name == entry.name) return true;
+    if (name == entry.name)
+      return true;
   return false;
 }
 
@@ -53,10 +55,13 @@ std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& set
     throw std::invalid_argument("linear solver max_iterations must be >= 1, got " +
                                 std::to_string(settings.max_iterations));
   for (const auto& entry : registry)
-    if (settings.name == entry.name) return entry.make(settings);
+    if (settings.name == entry.name)
+      return entry.make(settings);
   std::string valid;
-  for (const auto& entry : registry) valid += std::string(valid.empty() ? "" : ", ") + entry.name;
-  throw std::invalid_argument("unknown linear solver '" + settings.name + "'; valid names: " + valid);
+  for (const auto& entry : registry)
+    valid += std::string(valid.empty() ? "" : ", ") + entry.name;
+  throw std::invalid_argument("unknown linear solver '" + settings.name +
+                              "'; valid names: " + valid);
 }
 
 } // namespace mpslab

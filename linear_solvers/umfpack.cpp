@@ -1,6 +1,6 @@
-// UMFPACK unsymmetric-pattern multifrontal LU (Davis 2004, ACM TOMS 30(2)), SuiteSparse 5.12 through Eigen's
-// UmfPackSupport, for any non-singular PPE matrix (classic or EMPS). describe() reports the strategy and ordering
-// UMFPACK chose.
+// UMFPACK unsymmetric-pattern multifrontal LU (Davis 2004, ACM TOMS 30(2)), SuiteSparse 5.12
+// through Eigen's UmfPackSupport, for any non-singular PPE matrix (classic or EMPS). describe()
+// reports the strategy and ordering UMFPACK chose.
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/solver_support.hpp"
 
@@ -19,20 +19,29 @@ public:
 
 std::string strategy_name(double strategy) {
   switch (static_cast<int>(strategy)) {
-  case UMFPACK_STRATEGY_SYMMETRIC: return "symmetric";
-  case UMFPACK_STRATEGY_UNSYMMETRIC: return "unsymmetric";
-  default: return "auto";
+  case UMFPACK_STRATEGY_SYMMETRIC:
+    return "symmetric";
+  case UMFPACK_STRATEGY_UNSYMMETRIC:
+    return "unsymmetric";
+  default:
+    return "auto";
   }
 }
 
 std::string ordering_name(double ordering) {
   switch (static_cast<int>(ordering)) {
-  case UMFPACK_ORDERING_AMD: return "AMD";
-  case UMFPACK_ORDERING_CHOLMOD: return "CHOLMOD";
-  case UMFPACK_ORDERING_METIS: return "METIS";
-  case UMFPACK_ORDERING_BEST: return "best";
-  case UMFPACK_ORDERING_NONE: return "none";
-  default: return "COLAMD";
+  case UMFPACK_ORDERING_AMD:
+    return "AMD";
+  case UMFPACK_ORDERING_CHOLMOD:
+    return "CHOLMOD";
+  case UMFPACK_ORDERING_METIS:
+    return "METIS";
+  case UMFPACK_ORDERING_BEST:
+    return "best";
+  case UMFPACK_ORDERING_NONE:
+    return "none";
+  default:
+    return "COLAMD";
   }
 }
 
@@ -62,7 +71,8 @@ public:
 
   std::string describe() const override {
     std::string text = "UMFPACK multifrontal LU (SuiteSparse, via Eigen UmfPackSupport)";
-    if (computed_) text += ", strategy " + strategy_ + ", ordering " + ordering_;
+    if (computed_)
+      text += ", strategy " + strategy_ + ", ordering " + ordering_;
     return text + ", up to " + std::to_string(detail::max_refinement_steps) +
            " refinement steps while ||b-Ax||/||b|| > " + detail::format_double(settings_.tolerance);
   }
