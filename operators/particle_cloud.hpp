@@ -60,8 +60,8 @@ struct ParticleCloud {
     position.push_back(x);
     velocity.push_back(u);
     pressure.push_back(0.0);
-    angular_velocity.push_back(Angular<D>{});
-    if constexpr (D == 3) angular_velocity.back().setZero();
+    if constexpr (D == 3) angular_velocity.push_back(Angular<D>::Zero());
+    else angular_velocity.push_back(0.0);
     group.push_back(group_id);
     return kind.size() - 1;
   }
