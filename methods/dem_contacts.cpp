@@ -13,9 +13,9 @@ namespace mpslab {
 struct SpringDashpotContacts::PairGeometry {
   Vec<2> n, t;
   double overlap = 0.0;
-  Vec<2> lever_i, lever_j;    // contact point minus the body centre, for i and j
-  Vec<2> contact_velocity;    // v_c of i relative to j
-  double relative_spin = 0.0; // omega_i - omega_j
+  Vec<2> lever_i, lever_j;     // contact point minus the body centre, for i and j
+  Vec<2> contact_velocity;     // v_c of i relative to j
+  double relative_spin = 0.0;  // omega_i - omega_j
   double rolling_radius = 0.0; // R*
 };
 
@@ -31,11 +31,15 @@ std::vector<DemContact> SpringDashpotContacts::candidates(const SoilMembers& soi
   for (std::size_t i = 0; i < soil.size(); ++i) {
     const double r = 0.5 * soil.diameter[i];
     const Vec<2>& x = soil.position[i];
-    if (x.x() < r) found.push_back({i, static_cast<long>(TankWall::left)});
-    if (tank_width_ - x.x() < r) found.push_back({i, static_cast<long>(TankWall::right)});
-    if (x.y() < r) found.push_back({i, static_cast<long>(TankWall::floor)});
+    if (x.x() < r)
+      found.push_back({i, static_cast<long>(TankWall::left)});
+    if (tank_width_ - x.x() < r)
+      found.push_back({i, static_cast<long>(TankWall::right)});
+    if (x.y() < r)
+      found.push_back({i, static_cast<long>(TankWall::floor)});
     search.for_each_neighbour(i, [&](std::size_t j, const Vec<2>&, double) {
-      if (j > i && soil.body[j] != soil.body[i]) found.push_back({i, static_cast<long>(j)});
+      if (j > i && soil.body[j] != soil.body[i])
+        found.push_back({i, static_cast<long>(j)});
     });
   }
   std::sort(found.begin(), found.end(), [](const DemContact& a, const DemContact& b) {
@@ -52,7 +56,8 @@ void SpringDashpotContacts::resolve(const PairGeometry& g, const ContactLaw& law
   const double c_t = 2.0 * zeta * std::sqrt(reduced_mass * k_t);
   const double approach = g.contact_velocity.dot(g.n);
   const double slide = g.contact_velocity.dot(g.t);
-  // Damping impulse of a new contact from its onset (delta / approach ago) to the end of the kick window.
+  // Damping impulse of a new contact from its onset (delta / approach ago) to the end of the kick
+  // window.
   double onset = 1.0;
   if (is_new && dt > 0.0 && params_.onset_damping_correction && approach > 0.0)
     onset = (std::min(g.overlap / approach, dt) + 0.5 * dt) / dt;
@@ -87,16 +92,19 @@ void SpringDashpotContacts::resolve(const PairGeometry& g, const ContactLaw& law
   }
 }
 
-ContactStatistics SpringDashpotContacts::evaluate(const SoilMembers& soil, std::span<const RigidBody> bodies,
-                                                  double dt, std::vector<BodyLoad>& contact_load) {
+ContactStatistics SpringDashpotContacts::evaluate(const SoilMembers& soil,
+                                                  std::span<const RigidBody> bodies, double dt,
+                                                  std::vector<BodyLoad>& contact_load) {
   contact_load.assign(bodies.size(), BodyLoad{});
   std::vector<DemContact> found = candidates(soil);
   ContactStatistics stats;
   std::size_t previous = 0;
   for (DemContact& c : found) {
-    // Carry the history of a contact that was active at the previous evaluation (both lists are sorted).
+    // Carry the history of a contact that was active at the previous evaluation (both lists are
+    // sorted).
     const auto key = std::tie(c.i, c.partner);
-    while (previous < contacts_.size() && std::tie(contacts_[previous].i, contacts_[previous].partner) < key)
+    while (previous < contacts_.size() &&
+           std::tie(contacts_[previous].i, contacts_[previous].partner) < key)
       ++previous;
     const bool is_new = !(previous < contacts_.size() &&
                           std::tie(contacts_[previous].i, contacts_[previous].partner) == key);
@@ -131,8 +139,9 @@ ContactStatistics SpringDashpotContacts::evaluate(const SoilMembers& soil, std::
     } else {
       const Vec<2>& x = soil.position[i];
       const auto wall = static_cast<TankWall>(c.partner);
-      g.n = wall == TankWall::left ? Vec<2>(-1.0, 0.0)
-                                   : (wall == TankWall::right ? Vec<2>(1.0, 0.0) : Vec<2>(0.0, -1.0));
+      g.n = wall == TankWall::left
+                ? Vec<2>(-1.0, 0.0)
+                : (wall == TankWall::right ? Vec<2>(1.0, 0.0) : Vec<2>(0.0, -1.0));
       g.t = Vec<2>(-g.n.y(), g.n.x());
       const double distance =
           wall == TankWall::left ? x.x() : (wall == TankWall::right ? tank_width_ - x.x() : x.y());
@@ -141,8 +150,8 @@ ContactStatistics SpringDashpotContacts::evaluate(const SoilMembers& soil, std::
       g.contact_velocity = soil.velocity[i] + soil.angular_velocity[i] * r_i * g.t;
       g.relative_spin = soil.angular_velocity[i];
       g.rolling_radius = r_i;
-      resolve(g, params_.soil_wall, zeta_wall_, body_i.mass, is_new, dt, c, contact_load[soil.body[i]],
-              nullptr);
+      resolve(g, params_.soil_wall, zeta_wall_, body_i.mass, is_new, dt, c,
+              contact_load[soil.body[i]], nullptr);
     }
     stats.new_contacts += is_new;
     stats.max_overlap = std::max(stats.max_overlap, g.overlap);

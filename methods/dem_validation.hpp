@@ -1,11 +1,14 @@
-// Checks made before a DEM run starts (issue 6, "Bad input"); each throws std::invalid_argument naming the
-// offending parameter, particle or body:
-//   - parameters: k_n > 0, k_t >= 0, e in (0, 1], mu >= 0, mu_r >= 0, 0 < dt_fraction <= max_dt_fraction,
+// Checks made before a DEM run starts (issue 6, "Bad input"); each throws std::invalid_argument
+// naming the offending parameter, particle or body:
+//   - parameters: k_n > 0, k_t >= 0, e in (0, 1], mu >= 0, mu_r >= 0, 0 < dt_fraction <=
+//   max_dt_fraction,
 //     max_overlap_fraction > 0, tank width W > 0;
-//   - soil: positive diameter and density, finite state, a group id only on soil particles, no group of one
-//     member, no body wider than the tank, no overlap at start beyond initial_overlap_tolerance (pairs of
-//     different bodies, and members with the walls);
-//   - the step resolves the contact: the damping may not reverse the approach speed within one step,
+//   - soil: positive diameter and density, finite state, a group id only on soil particles, no
+//   group of one
+//     member, no body wider than the tank, no overlap at start beyond initial_overlap_tolerance
+//     (pairs of different bodies, and members with the walls);
+//   - the step resolves the contact: the damping may not reverse the approach speed within one
+//   step,
 //     2 zeta sqrt(k/m*) dt_dem < 1 (fails for e below about 0.02 at dt_fraction = 1/20).
 #pragma once
 
@@ -25,11 +28,12 @@ void validate_initial_soil(const SoilMembers& soil, std::span<const RigidBody> b
                            std::span<const std::size_t> cloud_index, const DemParameters& params,
                            double tank_width);
 
-// t_c = pi sqrt(m* / k_n) of the stiffest contact the bodies can make: the two lightest bodies with each other
-// (if there are two) and the lightest with a wall. Infinite without bodies.
+// t_c = pi sqrt(m* / k_n) of the stiffest contact the bodies can make: the two lightest bodies with
+// each other (if there are two) and the lightest with a wall. Infinite without bodies.
 double stiffest_contact_duration(std::span<const RigidBody> bodies, const DemParameters& params);
 
 // Throws if the damping of either contact law is too strong to be resolved with step dt.
-void validate_contact_resolution(std::span<const RigidBody> bodies, const DemParameters& params, double dt);
+void validate_contact_resolution(std::span<const RigidBody> bodies, const DemParameters& params,
+                                 double dt);
 
 } // namespace mpslab

@@ -1,4 +1,5 @@
-// Rigid bodies of soil members: construction, placement of members, loads and integration (rigid_groups.hpp).
+// Rigid bodies of soil members: construction, placement of members, loads and integration
+// (rigid_groups.hpp).
 #include "methods/rigid_groups.hpp"
 
 #include <cmath>
@@ -15,7 +16,9 @@ Vec<2> rotate(double angle, const Vec<2>& q) {
 
 } // namespace
 
-Vec<2> RigidBody::offset(std::size_t k) const { return rotate(angle, body_offset[k]); }
+Vec<2> RigidBody::offset(std::size_t k) const {
+  return rotate(angle, body_offset[k]);
+}
 
 double RigidBody::radius(const SoilMembers& soil) const {
   double r = 0.0;
@@ -25,7 +28,8 @@ double RigidBody::radius(const SoilMembers& soil) const {
 }
 
 RigidBody make_rigid_body(int group, std::vector<std::size_t> members, const SoilMembers& soil) {
-  if (members.empty()) throw std::invalid_argument("a rigid body needs at least one member");
+  if (members.empty())
+    throw std::invalid_argument("a rigid body needs at least one member");
   RigidBody body;
   body.group = group;
   body.members = std::move(members);
@@ -39,14 +43,16 @@ RigidBody make_rigid_body(int group, std::vector<std::size_t> members, const Soi
   body.velocity = momentum / body.mass;
   double angular_momentum = 0.0;
   for (std::size_t m : body.members) {
-    const Vec<2> q = body.members.size() == 1 ? Vec<2>::Zero() : Vec<2>(soil.position[m] - body.centre);
+    const Vec<2> q =
+        body.members.size() == 1 ? Vec<2>::Zero() : Vec<2>(soil.position[m] - body.centre);
     const double disc = soil.mass[m] * soil.diameter[m] * soil.diameter[m] / 8.0;
     body.body_offset.push_back(q);
     body.inertia += soil.mass[m] * q.squaredNorm() + disc;
-    angular_momentum += soil.mass[m] * cross(q, soil.velocity[m] - body.velocity) +
-                        disc * soil.angular_velocity[m];
+    angular_momentum +=
+        soil.mass[m] * cross(q, soil.velocity[m] - body.velocity) + disc * soil.angular_velocity[m];
   }
-  if (body.members.size() == 1) body.centre = soil.position[body.members.front()];
+  if (body.members.size() == 1)
+    body.centre = soil.position[body.members.front()];
   body.angular_velocity = angular_momentum / body.inertia;
   return body;
 }

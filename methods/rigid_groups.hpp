@@ -1,12 +1,14 @@
-// Rigid bodies of soil members (method.md section 5; Koshizuka's passively moving solid written as forces).
+// Rigid bodies of soil members (method.md section 5; Koshizuka's passively moving solid written as
+// forces).
 //
-// A body has its centre of mass X = sum m_k x_k / M, angle theta, and fixed body-frame offsets q_k (the world
-// offsets at theta = 0, the initial orientation). Moment of inertia I = sum m_k |q_k|^2 + sum I_k with the
-// member discs I_k = m_k L_k^2 / 8. Members are placed at x_k = X + R(theta) q_k with velocity
-// v_k = V + omega x R(theta) q_k, so their spacing is exact to round-off for the whole run. The load from member
-// accelerations a_k (hydrodynamic, including gravity) is F = sum m_k a_k, T = sum q_k x m_k a_k; contact forces add
-// (q_k + (L_k/2) n) x F_c (dem_contacts.hpp). Forces between members of one body are internal and never summed.
-// A free grain is a body of one member with q = 0 and I = m L^2 / 8.
+// A body has its centre of mass X = sum m_k x_k / M, angle theta, and fixed body-frame offsets q_k
+// (the world offsets at theta = 0, the initial orientation). Moment of inertia I = sum m_k |q_k|^2
+// + sum I_k with the member discs I_k = m_k L_k^2 / 8. Members are placed at x_k = X + R(theta) q_k
+// with velocity v_k = V + omega x R(theta) q_k, so their spacing is exact to round-off for the
+// whole run. The load from member accelerations a_k (hydrodynamic, including gravity) is F = sum
+// m_k a_k, T = sum q_k x m_k a_k; contact forces add (q_k + (L_k/2) n) x F_c (dem_contacts.hpp).
+// Forces between members of one body are internal and never summed. A free grain is a body of one
+// member with q = 0 and I = m L^2 / 8.
 #pragma once
 
 #include "methods/dem_soil_members.hpp"
@@ -47,8 +49,8 @@ struct RigidBody {
   double radius(const SoilMembers& soil) const;
 };
 
-// The body made of the given members in their current state: mass, centre, inertia, offsets, and the rigid
-// motion with the members' linear and angular momentum (V = sum m v / M, omega = L / I).
+// The body made of the given members in their current state: mass, centre, inertia, offsets, and
+// the rigid motion with the members' linear and angular momentum (V = sum m v / M, omega = L / I).
 RigidBody make_rigid_body(int group, std::vector<std::size_t> members, const SoilMembers& soil);
 
 // Writes the members' positions, velocities and angular velocities from the body's state.

@@ -1,4 +1,5 @@
-// Soil integrator: bodies from the cloud, velocity-Verlet sub-cycling with DEM contacts (soil_integrator.hpp).
+// Soil integrator: bodies from the cloud, velocity-Verlet sub-cycling with DEM contacts
+// (soil_integrator.hpp).
 #include "methods/soil_integrator.hpp"
 
 #include "methods/dem_validation.hpp"
@@ -19,17 +20,21 @@ const DemParameters& validated(const DemParameters& params, double tank_width) {
 
 } // namespace
 
-SoilIntegrator::SoilIntegrator(const ParticleCloud<2>& cloud, const DemParameters& params, double tank_width)
-    : params_(validated(params, tank_width)), tank_width_(tank_width), contacts_(params, tank_width) {
+SoilIntegrator::SoilIntegrator(const ParticleCloud<2>& cloud, const DemParameters& params,
+                               double tank_width)
+    : params_(validated(params, tank_width)), tank_width_(tank_width),
+      contacts_(params, tank_width) {
   std::vector<std::vector<std::size_t>> body_members;
   std::vector<int> body_group;
-  std::map<int, std::size_t> group_body; // group id -> body index, bodies in order of their first member
+  std::map<int, std::size_t>
+      group_body; // group id -> body index, bodies in order of their first member
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     if (cloud.kind[p] != ParticleKind::soil) {
       if (cloud.group[p] != -1)
         throw std::invalid_argument("DEM: particle " + std::to_string(p) + " of kind " +
-                                    std::string(to_string(cloud.kind[p])) + " has a rigid-group id (" +
-                                    std::to_string(cloud.group[p]) + "); only soil particles may");
+                                    std::string(to_string(cloud.kind[p])) +
+                                    " has a rigid-group id (" + std::to_string(cloud.group[p]) +
+                                    "); only soil particles may");
       continue;
     }
     const int g = cloud.group[p];
@@ -44,7 +49,8 @@ SoilIntegrator::SoilIntegrator(const ParticleCloud<2>& cloud, const DemParameter
     soil_.diameter.push_back(cloud.diameter[p]);
     soil_.mass.push_back(cloud.mass(p));
     if (g < 0 || !group_body.contains(g)) {
-      if (g >= 0) group_body[g] = body_members.size();
+      if (g >= 0)
+        group_body[g] = body_members.size();
       body_members.emplace_back();
       body_group.push_back(g);
     }
@@ -58,7 +64,8 @@ SoilIntegrator::SoilIntegrator(const ParticleCloud<2>& cloud, const DemParameter
   contact_duration_ = stiffest_contact_duration(bodies_, params_);
   dt_dem_ = params_.dt_fraction * contact_duration_;
   validate_contact_resolution(bodies_, params_, dt_dem_);
-  for (const RigidBody& body : bodies_) set_member_velocities(body, soil_);
+  for (const RigidBody& body : bodies_)
+    set_member_velocities(body, soil_);
   hydrodynamic_load_.assign(bodies_.size(), BodyLoad{});
   mean_contact_load_.assign(bodies_.size(), BodyLoad{});
   const ContactStatistics stats = contacts_.evaluate(soil_, bodies_, 0.0, contact_load_);
@@ -69,30 +76,36 @@ SoilIntegrator::SoilIntegrator(const ParticleCloud<2>& cloud, const DemParameter
 void SoilIntegrator::refresh_cloud_index(const ParticleCloud<2>& cloud) {
   std::size_t k = 0;
   for (std::size_t p = 0; p < cloud.size(); ++p) {
-    if (cloud.kind[p] != ParticleKind::soil) continue;
-    if (k == cloud_index_.size()) throw std::invalid_argument("DEM: the cloud has gained soil particles");
+    if (cloud.kind[p] != ParticleKind::soil)
+      continue;
+    if (k == cloud_index_.size())
+      throw std::invalid_argument("DEM: the cloud has gained soil particles");
     cloud_index_[k++] = p;
   }
   if (k != cloud_index_.size())
-    throw std::invalid_argument("DEM: the cloud has lost soil particles (" + std::to_string(k) + " of " +
-                                std::to_string(cloud_index_.size()) + " left)");
+    throw std::invalid_argument("DEM: the cloud has lost soil particles (" + std::to_string(k) +
+                                " of " + std::to_string(cloud_index_.size()) + " left)");
 }
 
-void SoilIntegrator::advance(ParticleCloud<2>& cloud, std::span<const Vec<2>> hydrodynamic_acceleration,
-                             double dt_mps) {
+void SoilIntegrator::advance(ParticleCloud<2>& cloud,
+                             std::span<const Vec<2>> hydrodynamic_acceleration, double dt_mps) {
   if (hydrodynamic_acceleration.size() != cloud.size())
     throw std::invalid_argument("DEM: one hydrodynamic acceleration per cloud particle expected");
-  if (!(dt_mps > 0.0) || !std::isfinite(dt_mps)) throw std::invalid_argument("DEM: dt must be > 0");
+  if (!(dt_mps > 0.0) || !std::isfinite(dt_mps))
+    throw std::invalid_argument("DEM: dt must be > 0");
   refresh_cloud_index(cloud);
   std::vector<Vec<2>> acceleration(soil_.size());
-  for (std::size_t k = 0; k < soil_.size(); ++k) acceleration[k] = hydrodynamic_acceleration[cloud_index_[k]];
+  for (std::size_t k = 0; k < soil_.size(); ++k)
+    acceleration[k] = hydrodynamic_acceleration[cloud_index_[k]];
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     hydrodynamic_load_[b] = member_acceleration_load(bodies_[b], soil_, acceleration);
 
-  const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(dt_mps / dt_dem_ * (1.0 - 1e-12))));
+  const auto steps =
+      static_cast<std::size_t>(std::max(1.0, std::ceil(dt_mps / dt_dem_ * (1.0 - 1e-12))));
   const double h = dt_mps / static_cast<double>(steps);
   mean_contact_load_.assign(bodies_.size(), BodyLoad{});
-  for (std::size_t s = 0; s < steps; ++s) substep(h);
+  for (std::size_t s = 0; s < steps; ++s)
+    substep(h);
   for (BodyLoad& load : mean_contact_load_) {
     load.force /= static_cast<double>(steps);
     load.torque /= static_cast<double>(steps);
@@ -140,16 +153,19 @@ void SoilIntegrator::substep(double h) {
 
 std::string SoilIntegrator::describe_member(std::size_t k) const {
   const RigidBody& body = bodies_[soil_.body[k]];
-  return "soil particle " + std::to_string(cloud_index_[k]) + " (body " + std::to_string(soil_.body[k]) +
-         (body.group >= 0 ? ", rigid group " + std::to_string(body.group) : std::string(", free grain")) + ")";
+  return "soil particle " + std::to_string(cloud_index_[k]) + " (body " +
+         std::to_string(soil_.body[k]) +
+         (body.group >= 0 ? ", rigid group " + std::to_string(body.group)
+                          : std::string(", free grain")) +
+         ")";
 }
 
 void SoilIntegrator::check_state(const ContactStatistics& stats) const {
   const std::string when = " at t = " + std::to_string(time_) + " s";
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const RigidBody& body = bodies_[b];
-    const bool finite = body.centre.allFinite() && body.velocity.allFinite() && std::isfinite(body.angle) &&
-                        std::isfinite(body.angular_velocity);
+    const bool finite = body.centre.allFinite() && body.velocity.allFinite() &&
+                        std::isfinite(body.angle) && std::isfinite(body.angular_velocity);
     if (!finite)
       throw std::runtime_error("DEM: non-finite position or velocity of " +
                                describe_member(body.members.front()) + when);
@@ -161,22 +177,24 @@ void SoilIntegrator::check_state(const ContactStatistics& stats) const {
                : (j == static_cast<long>(TankWall::left)
                       ? "the left wall"
                       : (j == static_cast<long>(TankWall::right) ? "the right wall" : "the floor"));
-    throw std::runtime_error("DEM: overlap of " + std::to_string(100.0 * stats.max_relative_overlap) +
-                             " % of the diameter between " + describe_member(stats.worst_member) + " and " +
-                             partner + when + " exceeds max_overlap_fraction = " +
-                             std::to_string(params_.max_overlap_fraction));
+    throw std::runtime_error(
+        "DEM: overlap of " + std::to_string(100.0 * stats.max_relative_overlap) +
+        " % of the diameter between " + describe_member(stats.worst_member) + " and " + partner +
+        when + " exceeds max_overlap_fraction = " + std::to_string(params_.max_overlap_fraction));
   }
 }
 
 void SoilIntegrator::settle(ParticleCloud<2>& cloud, const Vec<2>& gravity, double duration) {
-  if (!(duration > 0.0)) return;
+  if (!(duration > 0.0))
+    return;
   const std::vector<Vec<2>> acceleration(cloud.size(), gravity);
   advance(cloud, acceleration, duration);
 }
 
 double SoilIntegrator::kinetic_energy() const {
   double e = 0.0;
-  for (const RigidBody& body : bodies_) e += mpslab::kinetic_energy(body);
+  for (const RigidBody& body : bodies_)
+    e += mpslab::kinetic_energy(body);
   return e;
 }
 
@@ -184,10 +202,10 @@ std::vector<SoilBodyRecord> SoilIntegrator::body_records() const {
   std::vector<SoilBodyRecord> records;
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const RigidBody& body = bodies_[b];
-    records.push_back({b, body.group, body.centre.x(), body.centre.y(), body.angle, body.velocity.x(),
-                       body.velocity.y(), body.angular_velocity, hydrodynamic_load_[b].force,
-                       hydrodynamic_load_[b].torque, mean_contact_load_[b].force,
-                       mean_contact_load_[b].torque});
+    records.push_back({b, body.group, body.centre.x(), body.centre.y(), body.angle,
+                       body.velocity.x(), body.velocity.y(), body.angular_velocity,
+                       hydrodynamic_load_[b].force, hydrodynamic_load_[b].torque,
+                       mean_contact_load_[b].force, mean_contact_load_[b].torque});
   }
   return records;
 }

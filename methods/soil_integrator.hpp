@@ -1,13 +1,16 @@
-// The one thing that moves soil (method.md sections 3.5, 4, 5): DEM contacts and rigid groups, sub-cycled inside
-// an MPS step with the MPS step's hydrodynamic acceleration held constant over the sub-steps.
+// The one thing that moves soil (method.md sections 3.5, 4, 5): DEM contacts and rigid groups,
+// sub-cycled inside an MPS step with the MPS step's hydrodynamic acceleration held constant over
+// the sub-steps.
 //
-// Every soil particle belongs to a rigid body: a free grain (group = -1) is a body of one member, a rigid group
-// (same group id >= 0) a body of its members. Each sub-step of length h <= dt_dem = dt_fraction t_c is velocity
-// Verlet on the bodies, with the velocity-dependent contact forces evaluated at the predicted velocity:
-//   V += (F^n/M) h/2, omega += (T^n/I) h/2;  X += V h, theta += omega h;  members placed from the body frame;
-//   contacts at (X^{n+1}, V + (F^n/M) h/2)  ->  F^{n+1}, T^{n+1};  V += (F^{n+1}/M) h/2, omega += (T^{n+1}/I) h/2,
-// F = F_contact + sum m_k a_h,k, T likewise (rigid_groups.hpp). For a constant force this is exact (a free
-// group in gravity falls exactly like a point mass); with e = 1, mu = 0 it is symplectic.
+// Every soil particle belongs to a rigid body: a free grain (group = -1) is a body of one member, a
+// rigid group (same group id >= 0) a body of its members. Each sub-step of length h <= dt_dem =
+// dt_fraction t_c is velocity Verlet on the bodies, with the velocity-dependent contact forces
+// evaluated at the predicted velocity:
+//   V += (F^n/M) h/2, omega += (T^n/I) h/2;  X += V h, theta += omega h;  members placed from the
+//   body frame; contacts at (X^{n+1}, V + (F^n/M) h/2)  ->  F^{n+1}, T^{n+1};  V += (F^{n+1}/M)
+//   h/2, omega += (T^{n+1}/I) h/2,
+// F = F_contact + sum m_k a_h,k, T likewise (rigid_groups.hpp). For a constant force this is exact
+// (a free group in gravity falls exactly like a point mass); with e = 1, mu = 0 it is symplectic.
 // t_c = pi sqrt(m*/k_n) of the stiffest possible contact, m* from the bodies' masses.
 #pragma once
 
@@ -31,36 +34,42 @@ struct SoilBodyRecord {
   int group = -1;     // rigid-group id, -1 for a free grain
   double x = 0.0, y = 0.0, angle = 0.0; // centre of mass [m], rotation since the start [rad]
   double u = 0.0, v = 0.0, omega = 0.0; // velocity [m/s], angular velocity [rad/s]
-  Vec<2> hydrodynamic_force = Vec<2>::Zero(); // sum m_k a_h,k of the last advance [N/m] (includes gravity)
-  double hydrodynamic_torque = 0.0;           // about the centre of mass [N m/m]
-  Vec<2> contact_force = Vec<2>::Zero();      // mean over the sub-steps of the last advance [N/m]
-  double contact_torque = 0.0;                // mean over the sub-steps of the last advance [N m/m]
+  Vec<2> hydrodynamic_force =
+      Vec<2>::Zero();               // sum m_k a_h,k of the last advance [N/m] (includes gravity)
+  double hydrodynamic_torque = 0.0; // about the centre of mass [N m/m]
+  Vec<2> contact_force = Vec<2>::Zero(); // mean over the sub-steps of the last advance [N/m]
+  double contact_torque = 0.0;           // mean over the sub-steps of the last advance [N m/m]
 };
 
 class SoilIntegrator {
 public:
-  // Takes the soil particles of the cloud, groups them into bodies and validates the start (dem_validation.hpp;
-  // std::invalid_argument on bad input). tank_width W: the walls are x = 0, x = W, y = 0.
+  // Takes the soil particles of the cloud, groups them into bodies and validates the start
+  // (dem_validation.hpp; std::invalid_argument on bad input). tank_width W: the walls are x = 0, x
+  // = W, y = 0.
   SoilIntegrator(const ParticleCloud<2>& cloud, const DemParameters& params, double tank_width);
 
-  // Advances the soil by dt_mps in equal sub-steps <= dt_dem. hydrodynamic_acceleration: one per cloud particle
-  // (gravity included; ignored for non-soil). Writes soil positions, velocities and angular velocities to the
-  // cloud. Soil particles may not be removed from the cloud between calls (others may). Throws
-  // std::runtime_error on an overlap beyond max_overlap_fraction or a non-finite state.
-  void advance(ParticleCloud<2>& cloud, std::span<const Vec<2>> hydrodynamic_acceleration, double dt_mps);
+  // Advances the soil by dt_mps in equal sub-steps <= dt_dem. hydrodynamic_acceleration: one per
+  // cloud particle (gravity included; ignored for non-soil). Writes soil positions, velocities and
+  // angular velocities to the cloud. Soil particles may not be removed from the cloud between calls
+  // (others may). Throws std::runtime_error on an overlap beyond max_overlap_fraction or a
+  // non-finite state.
+  void advance(ParticleCloud<2>& cloud, std::span<const Vec<2>> hydrodynamic_acceleration,
+               double dt_mps);
   // Dry DEM-only settling: advance with hydrodynamic acceleration = gravity for `duration`.
   void settle(ParticleCloud<2>& cloud, const Vec<2>& gravity, double duration);
 
   double contact_duration() const { return contact_duration_; } // t_c of the stiffest contact [s]
   double dt_dem() const { return dt_dem_; }                     // dt_fraction * t_c [s]
   double last_substep() const { return last_substep_; }         // h of the last advance [s]
-  double time() const { return time_; }                         // DEM time, advanced by every sub-step
-  void set_time(double t) { time_ = t; }                        // e.g. -settle duration before release
-  std::size_t substeps() const { return substeps_; }            // sub-steps taken so far
+  double time() const { return time_; }              // DEM time, advanced by every sub-step
+  void set_time(double t) { time_ = t; }             // e.g. -settle duration before release
+  std::size_t substeps() const { return substeps_; } // sub-steps taken so far
 
-  double kinetic_energy() const; // sum (M V^2 + I omega^2) / 2 [J/m]
-  double max_overlap() const { return max_overlap_; }                   // since reset [m]
-  double max_relative_overlap() const { return max_relative_overlap_; } // since reset, / min(L_i, L_j)
+  double kinetic_energy() const;                      // sum (M V^2 + I omega^2) / 2 [J/m]
+  double max_overlap() const { return max_overlap_; } // since reset [m]
+  double max_relative_overlap() const {
+    return max_relative_overlap_;
+  } // since reset, / min(L_i, L_j)
   void reset_max_overlap() { max_overlap_ = max_relative_overlap_ = 0.0; }
   std::size_t contact_count() const { return contacts_.contacts().size(); } // active now
   std::size_t contacts_started() const { return contacts_started_; }        // new contacts so far

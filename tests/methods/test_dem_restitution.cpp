@@ -1,6 +1,6 @@
-// Damping ratio of the linear spring-dashpot: the textbook zeta(e) (method.md section 7 values), the closed-form
-// restitution of the clipped (no-tension) model against a direct integration of the collision ODE, and the
-// inversion zeta(e) of the clipped law.
+// Damping ratio of the linear spring-dashpot: the textbook zeta(e) (method.md section 7 values),
+// the closed-form restitution of the clipped (no-tension) model against a direct integration of the
+// collision ODE, and the inversion zeta(e) of the clipped law.
 #include "methods/restitution.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,8 +12,9 @@ using namespace mpslab;
 
 namespace {
 
-// delta'' = -(2 zeta delta' + delta) while delta + 2 zeta delta' > 0 (w0 = 1), from delta = 0, delta' = 1;
-// RK4 with a step small enough to resolve the end of contact, located by linear interpolation of the force.
+// delta'' = -(2 zeta delta' + delta) while delta + 2 zeta delta' > 0 (w0 = 1), from delta = 0,
+// delta' = 1; RK4 with a step small enough to resolve the end of contact, located by linear
+// interpolation of the force.
 double integrated_clipped_restitution(double zeta) {
   const double h = 1e-5;
   double x = 0.0, v = 1.0;
@@ -46,16 +47,19 @@ TEST_CASE("textbook damping ratio matches the tabulated values", "[dem][restitut
   CHECK(textbook_damping_ratio(1.0) == 0.0);
 }
 
-TEST_CASE("clipped restitution closed form agrees with the integrated collision", "[dem][restitution]") {
+TEST_CASE("clipped restitution closed form agrees with the integrated collision",
+          "[dem][restitution]") {
   for (double zeta : {0.0, 0.05, 0.2155, 0.5, 0.9, 1.0, 1.5, 3.0}) {
     INFO("zeta = " << zeta);
     CHECK(clipped_restitution(zeta) == Approx(integrated_clipped_restitution(zeta)).epsilon(1e-6));
   }
 }
 
-TEST_CASE("the textbook damping gives a higher restitution once tension is clipped", "[dem][restitution]") {
+TEST_CASE("the textbook damping gives a higher restitution once tension is clipped",
+          "[dem][restitution]") {
   CHECK(clipped_restitution(textbook_damping_ratio(0.5)) == Approx(0.550).epsilon(1e-3));
-  for (double e : {0.2, 0.4, 0.6, 0.8}) CHECK(clipped_restitution(textbook_damping_ratio(e)) > e);
+  for (double e : {0.2, 0.4, 0.6, 0.8})
+    CHECK(clipped_restitution(textbook_damping_ratio(e)) > e);
 }
 
 TEST_CASE("damping ratio for restitution inverts the clipped law", "[dem][restitution]") {
@@ -64,7 +68,8 @@ TEST_CASE("damping ratio for restitution inverts the clipped law", "[dem][restit
     const double zeta = damping_ratio_for_restitution(e);
     CHECK(clipped_restitution(zeta) == Approx(e).epsilon(1e-12));
     CHECK(integrated_clipped_restitution(zeta) == Approx(e).epsilon(1e-6));
-    if (e < 1.0) CHECK(zeta > textbook_damping_ratio(e));
+    if (e < 1.0)
+      CHECK(zeta > textbook_damping_ratio(e));
   }
   CHECK_THROWS_AS(damping_ratio_for_restitution(0.0), std::invalid_argument);
   CHECK_THROWS_AS(damping_ratio_for_restitution(1.2), std::invalid_argument);
