@@ -1,5 +1,6 @@
-// Reference values: the lattice constants of method.md section 2 (computed, compared to 4 decimals), the same for
-// every radius and weight policy when all diameters are l0, and the soil reference arrangements (grain, group).
+// Reference values: the lattice constants of method.md section 2 (computed, compared to 4
+// decimals), the same for every radius and weight policy when all diameters are l0, and the soil
+// reference arrangements (grain, group).
 #include "operator_fixtures.hpp"
 
 #include "operators/policies.hpp"
@@ -50,11 +51,12 @@ TEST_CASE("neighbour count and area reference of the fluid lattice", "[reference
   CHECK(v.V0_scaled == Approx(v.V0));
 }
 
-TEMPLATE_LIST_TEST_CASE("equal diameters: every radius policy gives the fluid lattice constants", "[reference]",
-                        policy_types_t<RadiusPolicy>) {
+TEMPLATE_LIST_TEST_CASE("equal diameters: every radius policy gives the fluid lattice constants",
+                        "[reference]", policy_types_t<RadiusPolicy>) {
   const double l0 = 0.005;
   const NeighbourParams params{2.1, 3.1, l0};
-  const ReferenceValue classic = lattice_reference_value<UniformRadius, NoWeightScaling, 2>(params, l0);
+  const ReferenceValue classic =
+      lattice_reference_value<UniformRadius, NoWeightScaling, 2>(params, l0);
   const ReferenceValue v = lattice_reference_value<TestType, LengthRatioWeight, 2>(params, l0);
   CHECK(v.n0 == Approx(classic.n0).epsilon(1e-14));
   CHECK(v.n0_lap == Approx(classic.n0_lap).epsilon(1e-14));
@@ -62,18 +64,20 @@ TEMPLATE_LIST_TEST_CASE("equal diameters: every radius policy gives the fluid la
   CHECK(v.N0 == classic.N0);
 }
 
-TEMPLATE_LIST_TEST_CASE("equal diameters: every weight policy gives the fluid lattice constants", "[reference]",
-                        policy_types_t<WeightPolicy>) {
+TEMPLATE_LIST_TEST_CASE("equal diameters: every weight policy gives the fluid lattice constants",
+                        "[reference]", policy_types_t<WeightPolicy>) {
   const double l0 = 0.005;
   const NeighbourParams params{2.1, 3.1, l0};
-  const ReferenceValue classic = lattice_reference_value<UniformRadius, NoWeightScaling, 3>(params, l0);
+  const ReferenceValue classic =
+      lattice_reference_value<UniformRadius, NoWeightScaling, 3>(params, l0);
   const ReferenceValue v = lattice_reference_value<AveragedRadius, TestType, 3>(params, l0);
   CHECK(v.n0 == Approx(classic.n0).epsilon(1e-14));
   CHECK(v.lambda0 == Approx(classic.lambda0).epsilon(1e-14));
   CHECK(v.V0_scaled == Approx(classic.V0).epsilon(1e-14));
 }
 
-TEST_CASE("per-particle reference values: fluid, a fluid-sized soil particle, a 5x grain", "[reference]") {
+TEST_CASE("per-particle reference values: fluid, a fluid-sized soil particle, a 5x grain",
+          "[reference]") {
   const double l0 = 0.005;
   const NeighbourParams params{2.1, 3.1, l0};
   ParticleCloud<2> cloud;
@@ -81,18 +85,22 @@ TEST_CASE("per-particle reference values: fluid, a fluid-sized soil particle, a 
   cloud.add(ParticleKind::soil, l0, 2650.0, Vec<2>(1.0, 0.0));
   cloud.add(ParticleKind::soil, 5 * l0, 2650.0, Vec<2>(2.0, 0.0));
   const ReferenceValues ref = reference_values<AveragedRadius, LengthRatioWeight, 2>(cloud, params);
-  const ReferenceValue fluid = lattice_reference_value<UniformRadius, NoWeightScaling, 2>(params, l0);
+  const ReferenceValue fluid =
+      lattice_reference_value<UniformRadius, NoWeightScaling, 2>(params, l0);
   REQUIRE(ref.size() == 3);
   CHECK(ref.l0 == l0);
   CHECK(ref.n0[0] == Approx(fluid.n0));
-  CHECK(ref.n0[1] == Approx(fluid.n0)); // a soil particle of fluid size sits in the lattice like fluid
-  // The 5x grain: fluid from 3 l0 on (the lattice points at exactly 3 l0 touch and are kept), R_n = 6.3 l0.
+  CHECK(ref.n0[1] ==
+        Approx(fluid.n0)); // a soil particle of fluid size sits in the lattice like fluid
+  // The 5x grain: fluid from 3 l0 on (the lattice points at exactly 3 l0 touch and are kept), R_n
+  // = 6.3 l0.
   double n0 = 0.0;
   int N0 = 0;
   for (int a = -7; a <= 7; ++a)
     for (int b = -7; b <= 7; ++b) {
       const double r = std::hypot(a, b);
-      if (r < 3.0 - 1e-9 || r >= 6.3) continue;
+      if (r < 3.0 - 1e-9 || r >= 6.3)
+        continue;
       n0 += 0.2 * (6.3 / r - 1.0);
       ++N0;
     }
@@ -101,13 +109,16 @@ TEST_CASE("per-particle reference values: fluid, a fluid-sized soil particle, a 
   INFO("5x grain: n0 = " << ref.n0[2] << ", N0 = " << ref.N0[2] << ", lambda0/l0^2 = "
                          << ref.lambda0[2] / (l0 * l0) << ", V0/l0^2 = " << ref.V0[2] / (l0 * l0));
   CHECK(ref.V0[2] > 0.0);
-  // The uniform radius (re_n l0 = 2.1 l0 < 3 l0) leaves the grain without neighbours: n0 = 0, reported as such.
-  const ReferenceValues uniform = reference_values<UniformRadius, NoWeightScaling, 2>(cloud, params);
+  // The uniform radius (re_n l0 = 2.1 l0 < 3 l0) leaves the grain without neighbours: n0 = 0,
+  // reported as such.
+  const ReferenceValues uniform =
+      reference_values<UniformRadius, NoWeightScaling, 2>(cloud, params);
   CHECK(uniform.n0[2] == 0.0);
   CHECK(uniform.N0[2] == 0.0);
 }
 
-TEST_CASE("a hex-packed 19-member group gets its own reference values, members in place", "[reference]") {
+TEST_CASE("a hex-packed 19-member group gets its own reference values, members in place",
+          "[reference]") {
   const double l0 = 0.005;
   const NeighbourParams params{2.1, 3.1, l0};
   ParticleCloud<2> cloud;
@@ -119,18 +130,23 @@ TEST_CASE("a hex-packed 19-member group gets its own reference values, members i
         cloud.add(ParticleKind::soil, l0, 3500.0, centre + p * a + q * b, Vec<2>::Zero(), 7);
   REQUIRE(cloud.size() == 19);
   const ReferenceValues ref = reference_values<UniformRadius, NoWeightScaling, 2>(cloud, params);
-  const ReferenceValue fluid = lattice_reference_value<UniformRadius, NoWeightScaling, 2>(params, l0);
-  // The centre member has 6 members at l0, 6 at sqrt(3) l0, 6 at 2 l0 and fluid beyond: denser than the lattice.
+  const ReferenceValue fluid =
+      lattice_reference_value<UniformRadius, NoWeightScaling, 2>(params, l0);
+  // The centre member has 6 members at l0, 6 at sqrt(3) l0, 6 at 2 l0 and fluid beyond: denser than
+  // the lattice.
   std::size_t middle = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    if ((cloud.position[i] - centre).norm() < 1e-12) middle = i;
+    if ((cloud.position[i] - centre).norm() < 1e-12)
+      middle = i;
   const double members = 6 * 1.1 + 6 * (2.1 / std::sqrt(3.0) - 1.0) + 6 * 0.05;
-  INFO("centre member n0 = " << ref.n0[middle] << " (members alone " << members << "), fluid n0 = " << fluid.n0);
+  INFO("centre member n0 = " << ref.n0[middle] << " (members alone " << members
+                             << "), fluid n0 = " << fluid.n0);
   CHECK(ref.n0[middle] >= members);
   CHECK(ref.n0[middle] > fluid.n0);
-  // Every member reads n = n0 on its own arrangement (the cloud is that arrangement minus the fluid, so not here),
-  // and members related by the hexagon's symmetry share their values.
-  for (std::size_t i = 0; i < cloud.size(); ++i) CHECK(ref.n0[i] > 0.0);
+  // Every member reads n = n0 on its own arrangement (the cloud is that arrangement minus the
+  // fluid, so not here), and members related by the hexagon's symmetry share their values.
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    CHECK(ref.n0[i] > 0.0);
 }
 
 TEST_CASE("PPE matrix symmetry follows from the policy set", "[reference][policies]") {
@@ -138,5 +154,6 @@ TEST_CASE("PPE matrix symmetry follows from the policy set", "[reference][polici
   CHECK_FALSE(ppe_matrix_symmetric(AveragedRadius{}, NoWeightScaling{}, ClassicLaplacian{}));
   CHECK_FALSE(ppe_matrix_symmetric(UniformRadius{}, LengthRatioWeight{}, ClassicLaplacian{}));
   CHECK_FALSE(ppe_matrix_symmetric(UniformRadius{}, NoWeightScaling{}, InstantaneousLaplacian{}));
-  CHECK_FALSE(ppe_matrix_symmetric(AveragedRadius{}, LengthRatioWeight{}, InstantaneousLaplacian{}));
+  CHECK_FALSE(
+      ppe_matrix_symmetric(AveragedRadius{}, LengthRatioWeight{}, InstantaneousLaplacian{}));
 }
