@@ -12,7 +12,9 @@ namespace mpslab {
 
 #define MPSLAB_INSTANTIATE(R, S, D)                                                                  \
   template void build_neighbour_list<R, S, D>(const ParticleCloud<D>&, const NeighbourParams&,      \
-                                              NeighbourList<D>&);
+                                              NeighbourList<D>&);                    \
+  template void refresh_neighbour_list<R, S, D>(const ParticleCloud<D>&, const NeighbourParams&,    \
+                                                NeighbourList<D>&);
 MPSLAB_INSTANTIATE(UniformRadius, NoWeightScaling, 2)
 MPSLAB_INSTANTIATE(UniformRadius, LengthRatioWeight, 2)
 MPSLAB_INSTANTIATE(UniformRadius, VolumeRatioWeight, 2)

@@ -14,6 +14,7 @@
 #include "operators/particle_cloud.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -24,6 +25,7 @@ struct NeighbourParams {
   double re_n = 2.1;   // number density, gradient, divergence radius, in diameters
   double re_lap = 3.1; // Laplacian radius, in diameters
   double l0 = 0.005;   // fluid particle diameter (the uniform radius is re * l0)
+  double skin = 0.0;   // extra search distance (m): pairs stay valid while particles move less than skin / 2
 };
 
 template <int D>
@@ -54,7 +56,7 @@ void build_neighbour_list(const ParticleCloud<D>& cloud, const NeighbourParams& 
                           NeighbourList<D>& list) {
   const double re_max = std::max(params.re_n, params.re_lap);
   const double l0 = params.l0;
-  auto pair_radius = [&](double L_i, double L_j) { return R::radius(re_max, L_i, L_j, l0); };
+  auto pair_radius = [&](double L_i, double L_j) { return R::radius(re_max, L_i, L_j, l0) + params.skin; };
   const CellGridSearch<D, decltype(pair_radius)> search(cloud.position, cloud.diameter, pair_radius);
 
   search.for_each_particle_pairs(
@@ -66,6 +68,27 @@ void build_neighbour_list(const ParticleCloud<D>& cloud, const NeighbourParams& 
                                 s * w_raw,           s * weight(dist, R::radius(params.re_lap, L_i, L_j, l0)),
                                 w_raw};
       });
+}
+
+// Recomputes r, dist and the weights of the stored pairs at the cloud's current positions (a list built with a
+// skin stays complete while no particle has moved more than skin / 2 since the build).
+template <class R, class S, int D>
+void refresh_neighbour_list(const ParticleCloud<D>& cloud, const NeighbourParams& params, NeighbourList<D>& list) {
+  const auto n = static_cast<std::int64_t>(list.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double L_i = cloud.diameter[i];
+    for (std::size_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
+      NeighbourPair<D>& pair = list.pairs[k];
+      const double L_j = cloud.diameter[pair.j];
+      pair.r = cloud.position[pair.j] - cloud.position[i];
+      pair.dist = pair.r.norm();
+      const double s = S::template scale<D>(L_i, L_j);
+      pair.w_n_raw = weight(pair.dist, R::radius(params.re_n, L_i, L_j, params.l0));
+      pair.w_n = s * pair.w_n_raw;
+      pair.w_lap = s * weight(pair.dist, R::radius(params.re_lap, L_i, L_j, params.l0));
+    }
+  }
 }
 
 } // namespace mpslab

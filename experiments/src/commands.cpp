@@ -1,0 +1,69 @@
+#include "experiments/src/commands.hpp"
+
+#include "experiments/src/config.hpp"
+#include "experiments/src/particle_file.hpp"
+#include "experiments/src/policy_names.hpp"
+#include "experiments/src/runner.hpp"
+#include "linear_solvers/petsc_session.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace mpslab {
+
+int run_command(const RunArguments& args, int& argc, char**& argv) {
+  RunConfig config;
+  try {
+    config = load_config(args.config, args.overrides);
+    bool after_option = false;
+    for (const auto& extra : args.extras) {
+      const bool option = extra.size() > 1 && extra[0] == '-' && !std::isdigit(static_cast<unsigned char>(extra[1]));
+      if (option && extra.rfind("-ppe_", 0) != 0)
+        throw ConfigError(fmt::format("unknown option '{}' (PETSc options must start with -ppe_)", extra));
+      if (!option && !after_option) throw ConfigError(fmt::format("unexpected argument '{}'", extra));
+      config.solver.petsc_options.push_back(extra);
+      after_option = option;
+    }
+  } catch (const ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  // PETSc (and MPI) only when asked for: its start-up costs about half a second.
+  std::unique_ptr<PetscSession> petsc;
+  if (config.solver.name.rfind("petsc", 0) == 0 || std::getenv("OMPI_COMM_WORLD_SIZE"))
+    petsc = std::make_unique<PetscSession>(argc, argv);
+  std::string folder = args.out.empty() ? default_run_folder(config) : args.out;
+  const bool writer = mpi_rank() == 0;
+  if (!writer) // other ranks compute the same run for the distributed solve; only rank 0 writes
+    folder = (std::filesystem::temp_directory_path() / fmt::format("mpslab-rank{}-{}", mpi_rank(), getpid())).string();
+  try {
+    const RunOutcome outcome = run_simulation(config, folder);
+    if (!writer) std::filesystem::remove_all(folder);
+    if (outcome.exit_code != 0) {
+      std::cerr << "error: run failed: " << outcome.message << "\n  last good state and summary in " << folder << "\n";
+      return outcome.exit_code;
+    }
+    if (writer) std::cout << "run complete: " << folder << "\n";
+    return 0;
+  } catch (const std::invalid_argument& e) { // bad input found before the run started
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}
+
+int list_command(std::ostream& out) {
+  for (const auto& axis : policy_catalogue()) {
+    out << axis.axis << ":\n";
+    for (const auto& e : axis.entries) out << fmt::format("  {:<18} {}\n", e.name, e.description);
+  }
+  return 0;
+}
+
+} // namespace mpslab

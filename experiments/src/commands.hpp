@@ -1,0 +1,28 @@
+// The subcommands behind the command line, as plain functions (testable without CLI11). Each returns the exit
+// code: 0 success, 2 bad input (nothing runs), 3 a fault during a run.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace mpslab {
+
+struct RunArguments {
+  std::string config;
+  std::string out;
+  std::vector<std::string> overrides;
+  std::vector<std::string> extras; // PETSc options
+};
+
+struct OperatorsArguments {
+  std::string cloud;
+  std::vector<std::string> policies;
+  std::string out;
+};
+
+int run_command(const RunArguments& args, int& argc, char**& argv);
+int list_command(std::ostream& out);
+int operators_command(const OperatorsArguments& args);
+
+} // namespace mpslab

@@ -1,0 +1,251 @@
+// Parsing and validation of run configs with toml++: errors name the file, line, key and what was expected.
+#include "experiments/src/config.hpp"
+
+#include "experiments/src/config_fields.hpp"
+#include "experiments/src/config_validation.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace mpslab {
+namespace {
+
+// Where each key came from, for error messages: "file:line" or "--set key".
+struct Origins {
+  std::string file;
+  std::set<std::string> overridden;
+  std::map<std::string, int> lines;
+
+  std::string where(const std::string& key) const {
+    if (overridden.count(key)) return fmt::format("--set {}", key);
+    auto it = lines.find(key);
+    return it == lines.end() ? file : fmt::format("{}:{}", file, it->second);
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    throw ConfigError(fmt::format("{}: key '{}': {}", where(key), key, message));
+  }
+};
+
+std::string describe(const Check& c) {
+  if (!c.choices.empty()) return "one of: " + fmt::format("{}", fmt::join(c.choices, ", "));
+  std::string lo = std::isinf(c.min) ? "" : fmt::format("{} {}", c.min_exclusive ? ">" : ">=", c.min);
+  std::string hi = std::isinf(c.max) ? "" : fmt::format("<= {}", c.max);
+  if (lo.empty() && hi.empty()) return "any value";
+  return lo.empty() ? hi : hi.empty() ? lo : lo + " and " + hi;
+}
+
+void check_number(const Origins& o, const std::string& key, double x, const Check& c) {
+  const bool ok = std::isfinite(x) && (c.min_exclusive ? x > c.min : x >= c.min) && x <= c.max;
+  if (!ok) o.fail(key, fmt::format("expected a finite number {}, got {}", describe(c), x));
+}
+
+// Reads one TOML node into a typed member.
+struct FieldReader {
+  const Origins& origins;
+  std::string key;
+  const toml::node& node;
+
+  void read(double& out, const Check& c) const {
+    auto v = node.value<double>();
+    if (!v || node.is_boolean()) origins.fail(key, "expected a number");
+    check_number(origins, key, *v, c);
+    out = *v;
+  }
+  void read(int& out, const Check& c) const {
+    if (!node.is_integer()) origins.fail(key, "expected an integer");
+    const auto v = node.as_integer()->get();
+    check_number(origins, key, static_cast<double>(v), c);
+    out = static_cast<int>(v);
+  }
+  void read(bool& out, const Check&) const {
+    if (!node.is_boolean()) origins.fail(key, "expected true or false");
+    out = node.as_boolean()->get();
+  }
+  void read(std::string& out, const Check& c) const {
+    if (!node.is_string()) origins.fail(key, "expected a string");
+    out = node.as_string()->get();
+    if (!c.choices.empty() && std::find(c.choices.begin(), c.choices.end(), out) == c.choices.end())
+      origins.fail(key, fmt::format("unknown name '{}', expected {}", out, describe(c)));
+  }
+  template <class T>
+  void read(std::vector<T>& out, const Check& c) const {
+    const toml::array* array = node.as_array();
+    if (!array) origins.fail(key, "expected an array");
+    std::vector<T> values;
+    for (const toml::node& element : *array) {
+      T value{};
+      FieldReader{origins, key, element}.read(value, c);
+      values.push_back(value);
+    }
+    out = std::move(values);
+  }
+};
+
+template <class Section>
+void read_section(const toml::table& table, const std::string& section, Section& out,
+                  const Origins& origins) {
+  std::set<std::string> known;
+  visit_fields(out, [&](const char* name, auto&, const Check&) { known.insert(name); });
+  for (auto&& [k, node] : table) {
+    const std::string key = section + "." + std::string(k.str());
+    if (!known.count(std::string(k.str())))
+      origins.fail(key, fmt::format("unknown key, expected one of: {}", fmt::join(known, ", ")));
+  }
+  visit_fields(out, [&](const char* name, auto& member, const Check& check) {
+    if (const toml::node* node = table.get(name))
+      FieldReader{origins, section + "." + name, *node}.read(member, check);
+  });
+}
+
+std::map<std::string, int> source_lines(const toml::table& root) {
+  std::map<std::string, int> lines;
+  for (auto&& [section, node] : root) {
+    lines[std::string(section.str())] = static_cast<int>(node.source().begin.line);
+    if (const toml::table* t = node.as_table())
+      for (auto&& [k, v] : *t)
+        lines[std::string(section.str()) + "." + std::string(k.str())] = static_cast<int>(v.source().begin.line);
+  }
+  return lines;
+}
+
+void apply_override(toml::table& root, const std::string& assignment, Origins& origins) {
+  const auto eq = assignment.find('=');
+  const auto dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw ConfigError(fmt::format("--set {}: expected section.key=value", assignment));
+  const std::string section = assignment.substr(0, dot);
+  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  const std::string value = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}}; // a bare word is a string
+  }
+  if (!root.contains(section)) root.insert(section, toml::table{});
+  toml::table* table = root[section].as_table();
+  if (!table) throw ConfigError(fmt::format("--set {}: '{}' is not a table", assignment, section));
+  table->insert_or_assign(key, *parsed.get("v"));
+  origins.overridden.insert(section + "." + key);
+}
+
+} // namespace
+
+RunConfig parse_config(const std::string& text, const std::string& source_name,
+                       const std::vector<std::string>& overrides) {
+  Origins origins{source_name, {}, {}};
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", source_name, e.source().begin.line,
+                                  e.description()));
+  }
+  origins.lines = source_lines(root);
+  for (const auto& o : overrides) apply_override(root, o, origins);
+
+  RunConfig config;
+  config.source_path = source_name;
+  config.name = std::filesystem::path(source_name).stem().string();
+  std::set<std::string> sections{"probes", "gravity"};
+  visit_sections(config, [&](const char* name, auto&) { sections.insert(name); });
+  for (auto&& [k, node] : root) {
+    const std::string name(k.str());
+    if (!sections.count(name))
+      origins.fail(name, fmt::format("unknown section, expected one of: {}", fmt::join(sections, ", ")));
+    if (name != "probes" && name != "gravity" && !node.is_table())
+      origins.fail(name, "expected a table [" + name + "]");
+  }
+  visit_sections(config, [&](const char* name, auto& section) {
+    if (const toml::table* t = root[name].as_table()) read_section(*t, name, section, origins);
+  });
+  if (const toml::node* g = root.get("gravity")) FieldReader{origins, "gravity", *g}.read(config.gravity, any());
+  if (const toml::node* probes = root.get("probes")) {
+    const toml::array* array = probes->as_array();
+    if (!array || !array->is_array_of_tables()) origins.fail("probes", "expected [[probes]] tables");
+    for (const toml::node& p : *array) {
+      ProbeConfig probe;
+      Origins local = origins;
+      local.lines["probes"] = static_cast<int>(p.source().begin.line);
+      read_section(*p.as_table(), "probes", probe, local);
+      if (probe.name.empty()) local.fail("probes", "every probe needs a name");
+      config.probes.push_back(probe);
+    }
+  }
+  for (const char* required : {"geometry.tank_width", "geometry.tank_height", "particles.l0", "time.end"})
+    if (!origins.lines.count(required) && !origins.overridden.count(required))
+      throw ConfigError(fmt::format("{}: missing required key '{}'", source_name, required));
+
+  validate_config(config, [&](const std::string& key, const std::string& message) {
+    origins.fail(key, message);
+  });
+  return config;
+}
+
+RunConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ConfigError(fmt::format("{}: no such config file", path));
+  if (fs::is_directory(path, ec)) throw ConfigError(fmt::format("{}: expected a config file, got a directory", path));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(fmt::format("{}: cannot read the config file", path));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (buffer.str().find_first_not_of(" \t\r\n") == std::string::npos)
+    throw ConfigError(fmt::format("{}: the config file is empty", path));
+  return parse_config(buffer.str(), path, overrides);
+}
+
+namespace {
+
+struct FieldWriter {
+  toml::table& table;
+  void operator()(const char* name, double v, const Check&) { table.insert_or_assign(name, v); }
+  void operator()(const char* name, int v, const Check&) { table.insert_or_assign(name, static_cast<int64_t>(v)); }
+  void operator()(const char* name, bool v, const Check&) { table.insert_or_assign(name, v); }
+  void operator()(const char* name, const std::string& v, const Check&) { table.insert_or_assign(name, v); }
+  template <class T>
+  void operator()(const char* name, const std::vector<T>& v, const Check&) {
+    toml::array array;
+    for (const auto& x : v) {
+      if constexpr (std::is_same_v<T, int>) array.push_back(static_cast<int64_t>(x));
+      else array.push_back(x);
+    }
+    table.insert_or_assign(name, array);
+  }
+};
+
+} // namespace
+
+std::string to_toml(const RunConfig& config_in) {
+  RunConfig config = config_in;
+  toml::table root;
+  root.insert("gravity", config.gravity);
+  visit_sections(config, [&](const char* name, auto& section) {
+    toml::table t;
+    visit_fields(section, FieldWriter{t});
+    root.insert(name, t);
+  });
+  if (!config.probes.empty()) {
+    toml::array probes;
+    for (auto& p : config.probes) {
+      toml::table t;
+      visit_fields(p, FieldWriter{t});
+      probes.push_back(t);
+    }
+    root.insert("probes", probes);
+  }
+  std::ostringstream out;
+  out << "# Effective configuration of this run (defaults included); rerun with: mpslab run resolved.toml\n";
+  out << root << "\n";
+  return out.str();
+}
+
+} // namespace mpslab

@@ -1,0 +1,151 @@
+// The typed configuration of one run, parsed once from TOML (SI units everywhere).
+//
+// Every section is a plain struct; its keys are listed once, in config_fields.hpp, and that one list drives
+// parsing, validation, `--set` overrides and the `resolved.toml` written into every run folder.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mpslab {
+
+struct GeometryConfig {
+  double tank_width = 0.6;
+  double tank_height = 0.4;
+  double column_width = 0.2;
+  double column_height = 0.3;
+  int wall_layers = 1;        // wall particles (pressure unknowns)
+  double wall_thickness = 0;  // wall + dummy thickness in l0; 0 = derived: covers re_lap l0
+  double domain_margin = 0.5; // particles above tank_height + margin (or outside the walls) have escaped, m
+};
+
+struct ParticlesConfig {
+  double l0 = 0.005;     // fluid particle diameter
+  std::string file = ""; // particle CSV instead of the builders (relative to the config file)
+};
+
+struct FluidConfig {
+  double density = 1000.0;
+  double viscosity = 1e-6; // kinematic nu_l
+};
+
+struct SoilConfig {
+  std::string model = "none"; // none | grains | groups
+  std::vector<int> rows = {9, 8, 7, 6};
+  double diameter = 0.025;        // grain diameter (a group spans this corner to corner)
+  double density = 2650.0;        // grain density, or member density for groups
+  double member_diameter = 0.005; // group members
+  double centre_x = 0.40;         // pile centre
+  double viscosity = 1e-6;        // nu_mix for pairs with a soil particle
+  double perturbation = 0.0;      // random grain displacement, in grain diameters (ensembles)
+  int seed = 1;
+  double settle_time = 0.3; // dry DEM-only settling before the water is released
+};
+
+struct TimeConfig {
+  double end = 1.0;
+  bool adaptive = true;
+  double courant = 0.2;
+  double dt_max = 1e-3;
+  double dt = 1e-3; // the fixed step when adaptive = false
+  int max_steps = 0; // 0 = no limit (tests use it for short runs)
+};
+
+struct PoliciesConfig {
+  std::string radius = "uniform";
+  std::string weight = "none";
+  std::string gradient = "classic";
+  std::string divergence = "classic";
+  std::string laplacian = "classic";
+  std::string free_surface = "number_density";
+  std::string constraint = "density";
+  std::string collision = "on";
+  std::string ppe_density = "pair_average";
+  std::string negative_pressure = "clamp";
+  std::string escape = "remove";
+  double re_n = 2.1;
+  double re_lap = 3.1;
+  double beta = 0.97;       // number-density free surface
+  double area_c = 0.97;     // c' of the area free surface
+  double count_beta = 0.85; // neighbour-count free surface
+  double alpha_radius = 1.2; // alpha-shape free surface, in l0
+  double density_gamma = 1.0;           // relaxation of the density source (sample code 0.2)
+  double density_compressibility = 0.0; // alpha in 1/Pa on the PPE diagonal (sample code 0.45e-9)
+  double mixed_gamma = 0.01;            // density term of the mixed source (public codes 0.01-0.02)
+  double mixed_compressibility = 0.0;   // alpha of the mixed source, 1/Pa
+  double collision_restitution = 0.2;
+  double collision_ratio = 0.5; // alpha_c
+};
+
+struct SolverConfig {
+  std::string name = "eigen_cg_ic";
+  double tolerance = 1e-8;
+  int max_iterations = 10000;
+  bool warm_start = true;
+  std::string on_failure = "stop"; // stop | warn
+  std::vector<std::string> petsc_options = {};
+  double dump_time = -1.0; // write the PPE system at the first step at or after this time (Matrix Market)
+};
+
+struct DemConfig {
+  double kn = 1e7;
+  double kt_ratio = 0.25;
+  double restitution = 0.5;
+  double friction = 0.5;
+  double wall_kn = 1e7;
+  double wall_kt_ratio = 0.25;
+  double wall_restitution = 0.5;
+  double wall_friction = 0.5;
+  double rolling_friction = 0.0;
+  double dt_fraction = 0.05; // dt_dem <= dt_fraction * t_c
+  double max_overlap = 0.2;  // fault bound, fraction of the diameter
+};
+
+struct OutputConfig {
+  double timeseries_interval = 0.01;
+  double snapshot_interval = 0.0;           // 0 = only the listed times
+  std::vector<double> snapshot_times = {0.0};
+  bool progress = true;
+  std::string front_reference = ""; // CSV "T,Z" (Martin & Moyce form), relative to the config file
+  double hydrostatic_window = 1.0;  // time-average the first probe over the last this many seconds
+};
+
+struct ProbeConfig {
+  std::string name;
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct RunConfig {
+  std::string name;        // the config file's stem
+  std::string source_path; // the config file
+  GeometryConfig geometry;
+  ParticlesConfig particles;
+  FluidConfig fluid;
+  SoilConfig soil;
+  TimeConfig time;
+  PoliciesConfig policies;
+  SolverConfig solver;
+  DemConfig dem;
+  OutputConfig output;
+  std::vector<ProbeConfig> probes;
+  double gravity = 9.81;
+};
+
+// A bad config: what() names the file, line, key and what was expected.
+class ConfigError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses and validates a config file, then applies "section.key=value" overrides (values in TOML syntax; a bare
+// word is taken as a string). Throws ConfigError.
+RunConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+RunConfig parse_config(const std::string& text, const std::string& source_name,
+                       const std::vector<std::string>& overrides = {});
+
+// The complete effective config, defaults included, as TOML text (rerunnable).
+std::string to_toml(const RunConfig& config);
+
+} // namespace mpslab

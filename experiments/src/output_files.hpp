@@ -1,0 +1,46 @@
+// Run-folder writers: atomic file writes (temp name, then rename: a partial file never looks complete), VTK XML
+// snapshots (.vtu, one .pvd series that ParaView opens), and the time-series CSV.
+#pragma once
+
+#include "operators/particle_cloud.hpp"
+
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mpslab {
+
+void write_file_atomically(const std::string& path, const std::string& content);
+
+struct ScalarField {
+  std::string name;
+  std::vector<double> values;
+};
+
+// Writes <folder>/<stem>_<index>.vtu with every particle field plus `extra` scalars, and rewrites the .pvd series.
+class SnapshotWriter {
+public:
+  SnapshotWriter(std::string folder, std::string stem) : folder_(std::move(folder)), stem_(std::move(stem)) {}
+  void write(const ParticleCloud<2>& cloud, double time, const std::vector<ScalarField>& extra = {});
+  std::size_t count() const { return entries_.size(); }
+
+private:
+  std::string folder_, stem_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+// A CSV with a fixed header; values that do not apply are written as NaN, never made up.
+class TimeSeriesWriter {
+public:
+  TimeSeriesWriter(const std::string& path, std::vector<std::string> columns);
+  void write(const std::vector<double>& values);
+  void flush() { out_.flush(); }
+  const std::vector<std::string>& columns() const { return columns_; }
+
+private:
+  std::ofstream out_;
+  std::vector<std::string> columns_;
+};
+
+} // namespace mpslab

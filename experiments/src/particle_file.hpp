@@ -1,0 +1,25 @@
+// Particle files: a run can start from a CSV cloud instead of the builders (design.md "Config, runs, outputs").
+//
+//   kind,diameter,density,x,y,u,v,group
+//   fluid,0.005,1000,0.0025,0.0025,0,0,-1
+//
+// kind is fluid, soil, wall or dummy; SI units; group is -1 for none. Every row is validated: a bad row is an error
+// naming the file, line and column, and nothing runs.
+#pragma once
+
+#include "operators/particle_cloud.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace mpslab {
+
+class ParticleFileError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+ParticleCloud<2> read_particle_file(const std::string& path);
+void write_particle_file(const std::string& path, const ParticleCloud<2>& cloud);
+
+} // namespace mpslab

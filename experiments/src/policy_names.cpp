@@ -1,0 +1,50 @@
+#include "experiments/src/policy_names.hpp"
+
+#include "linear_solvers/linear_solver.hpp"
+#include "methods/step_policies.hpp"
+#include "operators/policies.hpp"
+
+namespace mpslab {
+namespace {
+
+template <class Variant>
+CatalogueAxis axis_of(std::string name) {
+  CatalogueAxis axis{std::move(name), {}};
+  for (const auto& info : policy_list<Variant>())
+    axis.entries.push_back({std::string(info.name), std::string(info.description)});
+  return axis;
+}
+
+} // namespace
+
+std::vector<CatalogueAxis> policy_catalogue() {
+  std::vector<CatalogueAxis> axes;
+  for (const auto& axis : operator_policy_axes()) {
+    CatalogueAxis a{std::string(axis.axis), {}};
+    for (const auto& info : axis.policies) a.entries.push_back({std::string(info.name), std::string(info.description)});
+    axes.push_back(std::move(a));
+  }
+  axes.push_back(axis_of<ConstraintPolicy>("constraint"));
+  axes.push_back(axis_of<CollisionPolicy>("collision"));
+  axes.push_back(axis_of<PpeDensityPolicy>("ppe_density"));
+  axes.push_back(axis_of<NegativePressurePolicy>("negative_pressure"));
+  axes.push_back(axis_of<EscapePolicy>("escape"));
+  CatalogueAxis solvers{"solver", {}};
+  for (const auto& info : linear_solver_list())
+    solvers.entries.push_back(
+        {info.name, info.description + (info.needs_symmetric ? " [symmetric matrices only]" : "")});
+  axes.push_back(std::move(solvers));
+  return axes;
+}
+
+std::vector<std::string> policy_names(std::string_view axis) {
+  for (const auto& a : policy_catalogue())
+    if (a.axis == axis) {
+      std::vector<std::string> names;
+      for (const auto& e : a.entries) names.push_back(e.name);
+      return names;
+    }
+  return {};
+}
+
+} // namespace mpslab

@@ -1,0 +1,25 @@
+// The names a config may give for each policy axis and for the linear solver, with one-line descriptions
+// (`mpslab list`). Operator axes come from the operators' variants, step axes from the MPS step's, solvers from
+// the solver registry: nothing is listed here that cannot run.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mpslab {
+
+struct PolicyEntry {
+  std::string name;
+  std::string description;
+};
+
+struct CatalogueAxis {
+  std::string axis;
+  std::vector<PolicyEntry> entries;
+};
+
+std::vector<CatalogueAxis> policy_catalogue();
+std::vector<std::string> policy_names(std::string_view axis);
+
+} // namespace mpslab

@@ -1,0 +1,190 @@
+#include "experiments/src/run_record.hpp"
+
+#include "experiments/src/build_info.hpp"
+#include "experiments/src/metrics.hpp"
+#include "experiments/src/output_files.hpp"
+#include "experiments/src/soil_coupling.hpp"
+#include "experiments/src/soil_settling.hpp"
+#include "operators/alpha_shape.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <omp.h>
+#include <set>
+#include <filesystem>
+#include <iostream>
+
+namespace mpslab {
+namespace {
+
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+} // namespace
+
+RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) : config_(config) {
+  std::set<int> groups;
+  for (std::size_t i = 0; i < initial.size(); ++i) {
+    if (initial.group[i] >= 0) groups.insert(initial.group[i]);
+    if (initial.kind[i] == ParticleKind::fluid) initial_top_ = std::max(initial_top_, initial.position[i].y());
+  }
+  summary_["config"] = config.name;
+  summary_["counts"] = {{"fluid", initial.count(ParticleKind::fluid)},
+                        {"soil", initial.count(ParticleKind::soil)},
+                        {"wall", initial.count(ParticleKind::wall)},
+                        {"dummy", initial.count(ParticleKind::dummy)},
+                        {"groups", groups.size()},
+                        {"total", initial.size()}};
+  const BuildInfo b = build_info();
+  summary_["build"] = {{"version", b.version}, {"git_revision", b.git_revision}, {"compiler", b.compiler},
+                       {"build_type", b.build_type}};
+  const auto& p = config.policies;
+  summary_["policies"] = {{"radius", p.radius},         {"weight", p.weight},         {"gradient", p.gradient},
+                          {"divergence", p.divergence}, {"laplacian", p.laplacian},   {"free_surface", p.free_surface},
+                          {"constraint", p.constraint}, {"collision", p.collision},   {"ppe_density", p.ppe_density},
+                          {"negative_pressure", p.negative_pressure}, {"re_n", p.re_n}, {"re_lap", p.re_lap}};
+}
+
+void RunRecord::describe_solver(const MpsStep& step) {
+  summary_["ppe"]["solver"] = config_.solver.name;
+  summary_["ppe"]["symmetry"] = step.symmetry() == MatrixSymmetry::symmetric ? "symmetric" : "general";
+}
+
+void RunRecord::add_step(const StepReport& r, double dt) {
+  ++steps_;
+  iterations_ += r.solve.iterations;
+  max_iterations_ = std::max<long>(max_iterations_, r.solve.iterations);
+  max_residual_ = std::max(max_residual_, r.solve.relative_residual);
+  not_converged_ += !r.solve.converged;
+  rebuilds_ += r.neighbour_rebuilt;
+  unknowns_ += static_cast<double>(r.unknowns);
+  dt_min_ = std::min(dt_min_, dt);
+  dt_max_ = std::max(dt_max_, dt);
+}
+
+void RunRecord::warn(const std::string& message) {
+  if (warnings_++ < 20) std::cerr << "warning: " << message << "\n";
+}
+
+void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil,
+                       const RunTotals& t) {
+  summary_["steps"] = t.steps;
+  summary_["simulated_time"] = t.simulated_time;
+  summary_["escaped"] = t.escaped;
+  summary_["wall_time_s"] = t.wall_time_s;
+  summary_["dt"] = {{"min", number(steps_ ? dt_min_ : NAN)}, {"max", number(dt_max_)}};
+  const PhaseTimes& ph = step.times();
+  summary_["timing"] = {{"neighbours", ph.neighbours},   {"explicit", ph.explicit_step},
+                        {"collision", ph.collision},     {"assembly", ph.assembly},
+                        {"solve", ph.solve},             {"correction", ph.correction},
+                        {"dem", soil.dem_seconds()},     {"output", t.output_s},
+                        {"step_loop", t.step_loop_s},
+                        {"us_per_particle_step", number(t.particle_steps > 0 ? 1e6 * t.step_loop_s / t.particle_steps : NAN)},
+                        {"threads", omp_get_max_threads()}};
+  auto& ppe = summary_["ppe"];
+  ppe["iterations_mean"] = number(steps_ ? static_cast<double>(iterations_) / steps_ : NAN);
+  ppe["iterations_max"] = max_iterations_;
+  ppe["residual_max"] = max_residual_;
+  ppe["unknowns_mean"] = number(steps_ ? unknowns_ / steps_ : NAN);
+  ppe["not_converged_steps"] = not_converged_;
+  ppe["neighbour_rebuilds"] = rebuilds_;
+  ppe["describe"] = step.solver_description();
+  validation(cloud, step, t);
+  soil_metrics(soil);
+}
+
+void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step, const RunTotals& totals) {
+  auto& v = summary_["validation"];
+  const double l0 = config_.particles.l0;
+  // Volume drift: mean n/n0 - 1 over interior fluid of the last step, and the alpha-shape area of the fluid.
+  double drift = 0.0;
+  long interior = 0;
+  const auto& n = step.number_density();
+  const auto& surface = step.surface();
+  for (std::size_t i = 0; i < cloud.size() && i < n.size(); ++i)
+    if (cloud.kind[i] == ParticleKind::fluid && !surface[i] && step.reference().n0[i] > 0) {
+      drift += n[i] / step.reference().n0[i] - 1.0;
+      ++interior;
+    }
+  v["volume_drift"] = number(interior ? drift / interior : NAN);
+  std::vector<Vec<2>> fluid;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.kind[i] == ParticleKind::fluid) fluid.push_back(cloud.position[i]);
+  const double area = alpha_shape_area(fluid, config_.policies.alpha_radius * l0);
+  v["area_drift"] = number(totals.initial_fluid_area > 0 ? area / totals.initial_fluid_area - 1.0 : NAN);
+
+  // Front against a reference curve (Martin & Moyce form: Z = x / a, T = t sqrt(2 g / a)).
+  const double a = config_.geometry.column_width;
+  if (!config_.output.front_reference.empty() && a > 0) {
+    std::filesystem::path ref = config_.output.front_reference;
+    if (ref.is_relative()) ref = std::filesystem::path(config_.source_path).parent_path() / ref;
+    std::vector<double> T_ref, Z_ref, T, Z;
+    if (read_reference_curve(ref.string(), T_ref, Z_ref)) {
+      for (const auto& row : rows_)
+        if (std::isfinite(row[2])) {
+          T.push_back(row[0] * std::sqrt(2.0 * config_.gravity / a));
+          Z.push_back(row[2] / a);
+        }
+      const FrontComparison c = compare_front(T, Z, T_ref, Z_ref, 0.84, 3.33, 0.3);
+      v["martin_moyce_rms_rel_error"] = number(c.rms_rel_error);
+      v["martin_moyce_best_shift"] = number(c.best_shift);
+      v["martin_moyce_shifted_rms_rel_error"] = number(c.shifted_rms_rel_error);
+      v["martin_moyce_points"] = c.points;
+    } else {
+      v["martin_moyce_error"] = "cannot read " + ref.string();
+    }
+  }
+  // Hydrostatic tank: the first probe, time-averaged over the last window, against rho g (H_eff - y).
+  if (!config_.probes.empty() && config_.geometry.column_width >= config_.geometry.tank_width - 1e-9) {
+    const auto& probe = config_.probes.front();
+    const double expected = config_.fluid.density * config_.gravity * (initial_top_ + 0.5 * l0 - probe.y);
+    const double from = totals.simulated_time - config_.output.hydrostatic_window;
+    double sum = 0, sum2 = 0, energy = 0;
+    long count = 0;
+    for (const auto& row : rows_)
+      if (row[0] >= from - 1e-9 && std::isfinite(row[11])) {
+        sum += row[11];
+        sum2 += row[11] * row[11];
+        energy += row[3];
+        ++count;
+      }
+    if (count > 1 && expected > 0) {
+      const double mean = sum / count;
+      const double var = std::max(0.0, sum2 / count - mean * mean);
+      v["hydrostatic_expected_pa"] = expected;
+      v["hydrostatic_mean_pa"] = mean;
+      v["hydrostatic_mean_rel_error"] = (mean - expected) / expected;
+      v["hydrostatic_std_rel"] = std::sqrt(var) / expected;
+      v["spurious_kinetic_energy"] = energy / count;
+    }
+  }
+}
+
+void RunRecord::soil_metrics(const SoilCoupling& soil) {
+  if (!soil.active()) return;
+  std::vector<double> t, e;
+  for (const auto& row : rows_) {
+    t.push_back(row[0]);
+    e.push_back(row[4]);
+  }
+  const SettlingFigures s = settling_figures(t, e, 0.1);
+  auto& j = summary_["soil"];
+  j["peak_kinetic_energy"] = number(s.peak);
+  j["settle_time_s"] = number(s.settle_time_1pct);
+  j["settle_time_5pct_s"] = number(s.settle_time_5pct);
+  j["settled"] = s.settled;
+  j["centroid_travel_m"] = number(soil.centroid_travel());
+  j["max_overlap_m"] = soil.integrator()->max_overlap();
+  j["max_relative_overlap"] = soil.integrator()->max_relative_overlap();
+  j["dt_dem_s"] = soil.integrator()->dt_dem();
+  j["contact_duration_s"] = soil.integrator()->contact_duration();
+  j["dem_substeps"] = soil.integrator()->substeps();
+}
+
+void RunRecord::write_summary(const std::string& path, const std::string& status, const std::string& reason) {
+  summary_["status"] = status;
+  if (!reason.empty()) summary_["reason"] = reason;
+  write_file_atomically(path, summary_.dump(2) + "\n");
+}
+
+} // namespace mpslab

@@ -1,0 +1,170 @@
+#include "experiments/src/runner.hpp"
+
+#include "experiments/src/build_info.hpp"
+#include "experiments/src/metrics.hpp"
+#include "experiments/src/output_files.hpp"
+#include "experiments/src/progress.hpp"
+#include "experiments/src/run_record.hpp"
+#include "experiments/src/scenario.hpp"
+#include "experiments/src/soil_coupling.hpp"
+#include "experiments/src/step_settings.hpp"
+#include "methods/time_step.hpp"
+#include "operators/alpha_shape.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+
+namespace mpslab {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::vector<Vec<2>> fluid_positions(const ParticleCloud<2>& cloud) {
+  std::vector<Vec<2>> x;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.kind[i] == ParticleKind::fluid) x.push_back(cloud.position[i]);
+  return x;
+}
+
+void make_folder(const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec || !fs::is_directory(folder))
+    throw std::invalid_argument(fmt::format("{}: cannot create the run folder ({})", folder,
+                                            ec ? ec.message() : "a file is in the way"));
+  fs::remove(fs::path(folder) / "summary.json", ec); // an old summary would make this run look complete
+}
+
+} // namespace
+
+std::string default_run_folder(const RunConfig& config) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
+  return fmt::format("runs/{}-{}", config.name, stamp);
+}
+
+RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
+  make_folder(folder);
+  write_file_atomically(folder + "/resolved.toml", to_toml(config));
+  const auto start = Clock::now();
+  const double l0 = config.particles.l0;
+
+  ParticleCloud<2> cloud = build_scenario(config);
+  RunRecord record(config, cloud);
+  const double wall_thickness = wall_layer_count(config.geometry, config.policies.re_lap) * l0;
+  const MpsSettings settings = mps_settings(config, wall_thickness);
+  SoilCoupling soil(config, cloud, record, folder); // validates the soil and settles the dry pile
+  MpsStep step(settings, cloud);
+  record.describe_solver(step);
+
+  std::vector<std::string> columns{"t",           "dt", "front_x", "fluid_kinetic_energy", "soil_kinetic_energy",
+                                   "ppe_iterations", "ppe_residual", "ppe_unknowns", "surface_particles",
+                                   "fluid_particles", "escaped"};
+  for (const auto& p : config.probes) columns.push_back("p_" + p.name);
+  TimeSeriesWriter series(folder + "/timeseries.csv", columns);
+  SnapshotWriter snapshots(folder, "snapshot");
+  std::vector<double> snapshot_times = config.output.snapshot_times;
+  if (config.output.snapshot_interval > 0)
+    for (double t = 0; t <= config.time.end + 1e-12; t += config.output.snapshot_interval) snapshot_times.push_back(t);
+  std::sort(snapshot_times.begin(), snapshot_times.end());
+  snapshot_times.erase(std::unique(snapshot_times.begin(), snapshot_times.end(),
+                                   [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                       snapshot_times.end());
+  std::size_t next_snapshot = 0;
+  const double interval = config.output.timeseries_interval;
+  long next_row = 0;
+  StepReport last;
+  std::size_t escaped = 0;
+  double output_seconds = 0.0;
+  const double initial_area = alpha_shape_area(fluid_positions(cloud), config.policies.alpha_radius * l0);
+
+  auto write_row = [&](double t, double dt) {
+    std::vector<double> row{t,
+                            dt,
+                            front_position(cloud, l0),
+                            kinetic_energy(cloud, ParticleKind::fluid),
+                            soil.kinetic_energy(),
+                            static_cast<double>(last.solve.iterations),
+                            last.solve.relative_residual,
+                            static_cast<double>(last.unknowns),
+                            static_cast<double>(last.surface),
+                            static_cast<double>(cloud.count(ParticleKind::fluid)),
+                            static_cast<double>(escaped)};
+    for (const auto& p : config.probes)
+      row.push_back(probe_pressure(cloud, Vec<2>(p.x, p.y), config.policies.re_n * l0, l0));
+    series.write(row);
+    record.add_row(row);
+    soil.write_records(t);
+  };
+  auto due_snapshots = [&](double t) {
+    const auto t0 = Clock::now();
+    while (next_snapshot < snapshot_times.size() && snapshot_times[next_snapshot] <= t + 1e-9) {
+      std::vector<double> surface(cloud.size(), NAN); // NaN before the first free-surface test
+      if (step.surface().size() == cloud.size()) surface.assign(step.surface().begin(), step.surface().end());
+      snapshots.write(cloud, t, {{"free_surface", surface}});
+      ++next_snapshot;
+    }
+    output_seconds += seconds_since(t0);
+  };
+
+  double t = 0.0;
+  long steps = 0;
+  double particle_steps = 0.0;
+  TimeStepSettings ts{config.time.adaptive, config.time.courant, config.time.dt_max, config.time.dt};
+  Progress progress(config.output.progress, config.time.end);
+  write_row(0.0, 0.0);
+  ++next_row;
+  due_snapshots(0.0);
+  const auto loop_start = Clock::now();
+  ParticleCloud<2> last_good = cloud;
+  RunOutcome outcome{0, folder, ""};
+  try {
+    while (t < config.time.end - 1e-12 && (config.time.max_steps == 0 || steps < config.time.max_steps)) {
+      double dt = next_time_step<2>(ts, cloud.velocity, l0);
+      double target = std::min(config.time.end, next_row * interval);
+      if (next_snapshot < snapshot_times.size()) target = std::min(target, snapshot_times[next_snapshot]);
+      if (target - t > 1e-12) dt = std::min(dt, target - t);
+      last_good = cloud;
+      particle_steps += static_cast<double>(cloud.size());
+      last = step.advance(cloud, dt, steps, t);
+      soil.advance(cloud, step, dt);
+      escaped += last.escaped;
+      record.add_step(last, dt);
+      t += dt;
+      ++steps;
+      if (!last.solve.converged)
+        record.warn(fmt::format("step {} t = {:.6g} s: PPE not converged (residual {:.3g})", steps, t,
+                                last.solve.relative_residual));
+      const auto t0 = Clock::now();
+      if (t >= next_row * interval - 1e-9) {
+        write_row(t, dt);
+        while (next_row * interval <= t + 1e-9) ++next_row;
+      }
+      output_seconds += seconds_since(t0);
+      due_snapshots(t);
+      progress.update(t, steps);
+    }
+  } catch (const std::exception& fault) {
+    outcome = {3, folder, fault.what()};
+    snapshots.write(last_good, t, {});
+  }
+  progress.finish();
+  const double loop_seconds = seconds_since(loop_start) - output_seconds;
+  series.flush();
+  if (outcome.exit_code == 0 && (snapshot_times.empty() || next_snapshot < snapshot_times.size()))
+    due_snapshots(t);
+
+  record.finish(cloud, step, soil, {t, steps, escaped, seconds_since(start), loop_seconds, output_seconds,
+                                    particle_steps, initial_area});
+  record.write_summary(folder + "/summary.json", outcome.exit_code == 0 ? "completed" : "failed", outcome.message);
+  return outcome;
+}
+
+} // namespace mpslab

@@ -1,0 +1,28 @@
+// One simulation from a config into a run folder (design.md "Config, runs, outputs"):
+//   resolved.toml   the complete effective config, rerunnable
+//   timeseries.csv  t, dt, front_x, energies, PPE iterations, probes, ... at the output interval
+//   snapshot_*.vtu  + snapshots.pvd at the configured times (hit exactly)
+//   summary.json    counts, steps, timings, build, metrics, status; written last (atomically), so a folder
+//                   without a complete summary.json is an unfinished run.
+#pragma once
+
+#include "experiments/src/config.hpp"
+
+#include <string>
+
+namespace mpslab {
+
+struct RunOutcome {
+  int exit_code = 0; // 0 done, 3 fault during the run
+  std::string folder;
+  std::string message;
+};
+
+// The default folder: runs/<config name>-<UTC timestamp>/.
+std::string default_run_folder(const RunConfig& config);
+
+// Creates the folder (ConfigError-like std::invalid_argument if it cannot: exit code 2 for the caller), runs, and
+// writes every output. Faults during the run give exit code 3 and "status": "failed" with the reason.
+RunOutcome run_simulation(const RunConfig& config, const std::string& folder);
+
+} // namespace mpslab

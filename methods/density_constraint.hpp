@@ -1,0 +1,26 @@
+// Classic MPS incompressibility (Koshizuka & Oka 1996): keep the particle number density at n0,
+//   lap p_i - (alpha rho / dt^2) p_i = -gamma (rho / dt^2) (n*_i - n0_i) / n0_i,
+// with relaxation gamma and compressibility alpha (textbook sample code: gamma 0.2, alpha 0.45e-9 1/Pa; here the
+// defaults are gamma 1, alpha 0). In the variable-density form used by the PPE assembly (rho inside the
+// Laplacian) the source is -(gamma / dt^2)(n* - n0)/n0 and the diagonal gains alpha / dt^2.
+#pragma once
+
+#include <string_view>
+
+namespace mpslab {
+
+struct DensityConstraint {
+  static constexpr std::string_view name = "density";
+  static constexpr std::string_view description = "(n* - n0)/n0 source (classic MPS, Koshizuka & Oka 1996)";
+  static constexpr bool uses_divergence = false;
+  double gamma = 1.0;
+  double alpha = 0.0;
+
+  // Source s_i of lap(p)/rho = s_i, and the diagonal term alpha / dt^2.
+  double source(double dt, double n, double n0, double /*div_u*/) const {
+    return -gamma / (dt * dt) * (n - n0) / n0;
+  }
+  double diagonal(double dt) const { return alpha / (dt * dt); }
+};
+
+} // namespace mpslab

@@ -1,0 +1,109 @@
+// One semi-implicit MPS step (Koshizuka & Oka 1996; method.md section 3), written once for every combination of the
+// operator policies (operators/policies.hpp), the step's own policies (step_policies.hpp) and any linear solver.
+//
+//   1. neighbour list at r^n (with a skin, refreshed at r* later: built once per step, shared by every operator)
+//   2. explicit: u* = u + dt (nu_ij-weighted lap u + g) for fluid and soil; r* = r + dt u* for fluid only
+//   3. collision (policy), free-surface test on r*, PPE assembly with the constraint as source, solve
+//   4. correction u = u* - (dt / rho_i) grad p, r = r* + dt (u - u*) for fluid
+//   5. soil: the hydrodynamic acceleration a_h = (u - u^n) / dt is kept for the soil integrator, which alone moves
+//      soil particles (soil velocities and positions are restored here).
+// Each phase visits its own policy variant once; no template spans all axes (design.md "Policies").
+#pragma once
+
+#include "linear_solvers/linear_solver.hpp"
+#include "methods/ppe_system.hpp"
+#include "methods/step_policies.hpp"
+#include "operators/policies.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mpslab {
+
+// The tank's extent, for escape and wall-penetration checks (inner faces x = 0, x = width, y = 0).
+struct TankBounds {
+  double width = 1.0;
+  double height = 1.0;
+  double wall_thickness = 0.0; // wall + dummy layers, m
+  double margin = 0.5;         // beyond the walls or above the top by more than this: escaped
+};
+
+struct MpsSettings {
+  OperatorPolicies operators;
+  ConstraintPolicy constraint = DensityConstraint{};
+  CollisionPolicy collision = TextbookCollision{};
+  PpeDensityPolicy ppe_density = PairAverageDensity{};
+  NegativePressurePolicy negative_pressure = ClampNegativePressure{};
+  EscapePolicy escape = RemoveEscaped{};
+  LinearSolverSettings solver;
+  bool warm_start = true;
+  bool stop_on_solver_failure = true;
+  double fluid_viscosity = 1e-6; // nu_l
+  double soil_viscosity = 1e-6;  // nu_mix, any pair with a soil particle
+  double gravity = 9.81;
+  TankBounds tank;
+};
+
+// A fault inside a step: the message names the step, time, particle and quantity.
+class StepFault : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct StepReport {
+  SolveResult solve;
+  std::size_t unknowns = 0;
+  std::size_t surface = 0;
+  std::size_t collisions = 0;
+  std::size_t escaped = 0;
+  bool neighbour_rebuilt = false;
+};
+
+struct PhaseTimes {
+  double neighbours = 0, explicit_step = 0, collision = 0, assembly = 0, solve = 0, correction = 0;
+};
+
+class MpsStep {
+public:
+  MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud);
+
+  // Advances fluid by dt; soil velocities and positions are left as they were (see hydrodynamic_acceleration).
+  StepReport advance(ParticleCloud<2>& cloud, double dt, long step_index, double time);
+
+  const std::vector<Vec<2>>& hydrodynamic_acceleration() const { return a_hydro_; }
+  const std::vector<double>& number_density() const { return n_; }
+  const std::vector<char>& surface() const { return surface_; }
+  const ReferenceValues& reference() const { return ref_; }
+  const NeighbourList<2>& neighbours() const { return list_; }
+  const PpeSystem& last_system() const { return system_; }
+  const PhaseTimes& times() const { return times_; }
+  const MpsSettings& settings() const { return settings_; }
+  MatrixSymmetry symmetry() const { return symmetry_; }
+  std::string solver_description() const { return solver_->describe(); }
+
+  // Reference values follow the particles: call after particles were removed (escaped).
+  void remove_particles(const std::vector<char>& removed);
+
+private:
+  void explicit_phase(ParticleCloud<2>& cloud, double dt);
+  void pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step, double time);
+  void correction_phase(ParticleCloud<2>& cloud, double dt);
+  std::size_t remove_escaped(ParticleCloud<2>& cloud, long step, double time);
+  void check_finite(const ParticleCloud<2>& cloud, long step, double time) const;
+
+  MpsSettings settings_;
+  MatrixSymmetry symmetry_;
+  std::unique_ptr<LinearSolver> solver_;
+  ReferenceValues ref_;
+  NeighbourList<2> list_;
+  PpeSystem system_;
+  std::vector<double> n_, div_, lap_coefficient_;
+  std::vector<char> surface_;
+  std::vector<Vec<2>> u_start_, r_start_, lap_u_, grad_p_, a_hydro_, soil_u_;
+  std::vector<Angular<2>> soil_omega_;
+  PhaseTimes times_;
+};
+
+} // namespace mpslab
