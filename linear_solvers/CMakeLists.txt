@@ -4,3 +4,5 @@ add_library(mpslab_linear_solvers STATIC ${MPSLAB_SOLVER_SOURCES})
 target_include_directories(mpslab_linear_solvers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpslab_linear_solvers PUBLIC Eigen3::Eigen
                       PRIVATE mpslab_suitesparse PkgConfig::PETSC MPI::MPI_C)
+# mpi.h would pull in Open MPI's deprecated C++ bindings (and a libmpi_cxx link dependency) in C++ files.
+target_compile_definitions(mpslab_linear_solvers PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)

@@ -29,6 +29,8 @@ constexpr std::array registry{
     RegistryEntry{"cholmod", "SuiteSparse CHOLMOD supernodal Cholesky, direct (symmetric only)",
                   true, make_cholmod},
     RegistryEntry{"umfpack", "SuiteSparse UMFPACK multifrontal LU, direct", false, make_umfpack},
+    RegistryEntry{"petsc", "PETSc KSP, MPI-distributed; method and PC from -ppe_ options", false,
+                  make_petsc},
 };
 
 } // namespace
