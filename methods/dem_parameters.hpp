@@ -45,7 +45,7 @@ struct DemParameters {
   double initial_overlap_tolerance = 1e-6;
   // Integrate the damping impulse of a new contact from its onset time (estimated as delta / (d
   // delta/dt)), instead of from the step boundary; removes the O(dt) phase error of the
-  // damping-force jump at first touch (at dt = t_c/50, e = 0.2: worst-case restitution error 5 %
+  // damping-force jump at first touch (at dt = t_c/50, e = 0.2: worst-case restitution error 4.5 %
   // without, 0.4 % with). A choice.
   bool onset_damping_correction = true;
 };
