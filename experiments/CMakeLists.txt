@@ -25,3 +25,8 @@ if(MPSLAB_BENCHMARKS)
     set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
   endforeach()
 endif()
+
+# The operator-accuracy study (experiments/operator_accuracy/README.md).
+add_executable(operator_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/operator_accuracy.cpp)
+target_link_libraries(operator_accuracy PRIVATE mpslab_experiments GSL::gsl)
+set_target_properties(operator_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
