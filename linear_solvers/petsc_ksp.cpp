@@ -245,8 +245,11 @@ private:
     char* command_line = nullptr;
     MPSLAB_PETSC(PetscOptionsGetAll(nullptr, &command_line));
     MPSLAB_PETSC(PetscOptionsCreate(options_.out()));
+    // One string: the entries may be whole options ("-ppe_ksp_type gmres") or single tokens of one.
+    std::string joined;
     for (const auto& option : settings_.petsc_options)
-      MPSLAB_PETSC(PetscOptionsInsertString(options_.get(), option.c_str()));
+      joined += option + " ";
+    MPSLAB_PETSC(PetscOptionsInsertString(options_.get(), joined.c_str()));
     const PetscErrorCode error = PetscOptionsInsertString(options_.get(), command_line);
     PetscFree(command_line);
     check(error, "PetscOptionsInsertString(command line)");

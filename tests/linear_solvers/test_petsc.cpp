@@ -72,6 +72,19 @@ TEST_CASE("petsc: two solvers in one process keep their own options", "[linear_s
   CHECK_THAT(third->describe(), Catch::Contains("KSP gmres(30)"));
 }
 
+TEST_CASE("petsc: options given as separate tokens, as a command line splits them",
+          "[linear_solvers][petsc]") {
+  const auto system = make_ppe_test_matrix(PpeKind::classic, 20, 16, 26);
+  LinearSolverSettings settings;
+  settings.name = "petsc";
+  settings.petsc_options = {"-ppe_ksp_type",   "cg", "-ppe_pc_type", "jacobi",
+                            "-ppe_ksp_max_it", "77"};
+  auto solver = make_linear_solver(settings);
+  solver->compute(system.A, system.symmetry);
+  CHECK_THAT(solver->describe(),
+             Catch::Contains("KSP cg, PC jacobi") && Catch::Contains("max 77 "));
+}
+
 TEST_CASE("petsc: a solver recomputed on a new matrix of another size", "[linear_solvers][petsc]") {
   auto solver = make_linear_solver(petsc_settings("-ppe_ksp_type bcgs -ppe_pc_type ilu"));
   for (const int nx : {20, 31, 12}) {
