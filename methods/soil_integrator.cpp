@@ -135,6 +135,7 @@ void SoilIntegrator::substep(double h) {
     body.velocity = velocity;
     body.angular_velocity = angular_velocity;
   }
+  check_finite(time_ + h);
   const ContactStatistics stats = contacts_.evaluate(soil_, bodies_, h, contact_load_);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     BodyLoad load = contact_load_[b];
@@ -148,7 +149,8 @@ void SoilIntegrator::substep(double h) {
   contacts_started_ += stats.new_contacts;
   max_overlap_ = std::max(max_overlap_, stats.max_overlap);
   max_relative_overlap_ = std::max(max_relative_overlap_, stats.max_relative_overlap);
-  check_state(stats);
+  check_finite(time_);
+  check_overlap(stats);
 }
 
 std::string SoilIntegrator::describe_member(std::size_t k) const {
@@ -160,16 +162,19 @@ std::string SoilIntegrator::describe_member(std::size_t k) const {
          ")";
 }
 
-void SoilIntegrator::check_state(const ContactStatistics& stats) const {
-  const std::string when = " at t = " + std::to_string(time_) + " s";
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    const RigidBody& body = bodies_[b];
+void SoilIntegrator::check_finite(double t) const {
+  for (const RigidBody& body : bodies_) {
     const bool finite = body.centre.allFinite() && body.velocity.allFinite() &&
                         std::isfinite(body.angle) && std::isfinite(body.angular_velocity);
     if (!finite)
       throw std::runtime_error("DEM: non-finite position or velocity of " +
-                               describe_member(body.members.front()) + when);
+                               describe_member(body.members.front()) +
+                               " at t = " + std::to_string(t) + " s");
   }
+}
+
+void SoilIntegrator::check_overlap(const ContactStatistics& stats) const {
+  const std::string when = " at t = " + std::to_string(time_) + " s";
   if (stats.max_relative_overlap > params_.max_overlap_fraction) {
     const long j = stats.worst_partner;
     const std::string partner =

@@ -81,7 +81,8 @@ public:
 private:
   void refresh_cloud_index(const ParticleCloud<2>& cloud);
   void substep(double h);
-  void check_state(const ContactStatistics& stats) const;
+  void check_finite(double t) const;
+  void check_overlap(const ContactStatistics& stats) const;
   std::string describe_member(std::size_t k) const;
 
   DemParameters params_;
