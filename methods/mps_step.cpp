@@ -211,11 +211,11 @@ std::size_t MpsStep::remove_escaped(ParticleCloud<2>& cloud, long step, double t
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     if (cloud.kind[i] != ParticleKind::fluid) continue;
     const Vec<2>& x = cloud.position[i];
-    const bool below_top = x.y() < t.height;
+    const bool beside_walls = x.y() < t.height && x.y() > -t.wall_thickness;
     // Inside a wall: past the inner face by more than half a particle, below the top of the wall.
-    const bool in_wall = below_top && ((x.x() < -0.5 * l0 && x.x() > -t.wall_thickness) ||
+    const bool in_wall = beside_walls && ((x.x() < -0.5 * l0 && x.x() > -t.wall_thickness) ||
                                        (x.x() > t.width + 0.5 * l0 && x.x() < t.width + t.wall_thickness) ||
-                                       (x.y() < -0.5 * l0 && x.y() > -t.wall_thickness && x.x() > -t.wall_thickness &&
+                                       (x.y() < -0.5 * l0 && x.x() > -t.wall_thickness &&
                                         x.x() < t.width + t.wall_thickness));
     if (in_wall)
       throw StepFault(fmt::format("step {} t = {:.6g} s: fluid particle {} passed into a wall at ({:.6g}, {:.6g})",

@@ -71,7 +71,7 @@ struct PoliciesConfig {
   double count_beta = 0.85; // neighbour-count free surface
   double alpha_radius = 1.2; // alpha-shape free surface, in l0
   double density_gamma = 1.0;           // relaxation of the density source (sample code 0.2)
-  double density_compressibility = 0.0; // alpha in 1/Pa on the PPE diagonal (sample code 0.45e-9)
+  double density_compressibility = 0.45e-9; // alpha in 1/Pa on the PPE diagonal (textbook sample code)
   double mixed_gamma = 0.01;            // density term of the mixed source (public codes 0.01-0.02)
   double mixed_compressibility = 0.0;   // alpha of the mixed source, 1/Pa
   double collision_restitution = 0.2;

@@ -1,0 +1,110 @@
+// Config parsing: every kind of bad input is an error naming the file, line and key, and what was expected.
+#include "experiments/src/config.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+using namespace mpslab;
+
+namespace {
+
+const std::string minimal = R"(
+[geometry]
+tank_width = 0.6
+tank_height = 0.4
+column_width = 0.2
+column_height = 0.3
+
+[particles]
+l0 = 0.01
+
+[time]
+end = 0.1
+)";
+
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_config(text, "case.toml", overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST_CASE("a minimal config parses with defaults", "[config]") {
+  const RunConfig c = parse_config(minimal, "case.toml");
+  CHECK(c.name == "case");
+  CHECK(c.particles.l0 == 0.01);
+  CHECK(c.policies.radius == "uniform");
+  CHECK(c.policies.re_lap == 3.1);
+  CHECK(c.solver.tolerance == 1e-8);
+}
+
+TEST_CASE("an unknown key names file, line and key, and lists the valid ones", "[config]") {
+  const std::string e = error_of(minimal + "[fluid]\ndensityy = 1000\n");
+  CHECK_THAT(e, Catch::Contains("case.toml:14"));
+  CHECK_THAT(e, Catch::Contains("fluid.densityy"));
+  CHECK_THAT(e, Catch::Contains("unknown key"));
+  CHECK_THAT(e, Catch::Contains("viscosity"));
+  CHECK_THAT(error_of(minimal + "[fluids]\ndensity = 1\n"), Catch::Contains("unknown section"));
+}
+
+TEST_CASE("a wrong type is an error", "[config]") {
+  const std::string e = error_of(minimal + "[fluid]\ndensity = \"heavy\"\n");
+  CHECK_THAT(e, Catch::Contains("case.toml:14"));
+  CHECK_THAT(e, Catch::Contains("fluid.density"));
+  CHECK_THAT(e, Catch::Contains("expected a number"));
+  CHECK_THAT(error_of(minimal, {"time.max_steps=1.5"}), Catch::Contains("expected an integer"));
+  CHECK_THAT(error_of(minimal + "[output]\nprogress = 1\n"), Catch::Contains("expected true or false"));
+}
+
+TEST_CASE("a missing required key is an error", "[config]") {
+  std::string text = minimal;
+  text.replace(text.find("l0 = 0.01"), 9, "");
+  CHECK_THAT(error_of(text), Catch::Contains("missing required key 'particles.l0'"));
+}
+
+TEST_CASE("out-of-range values are errors", "[config]") {
+  CHECK_THAT(error_of(minimal, {"particles.l0=-0.01"}), Catch::Contains("--set particles.l0"));
+  CHECK_THAT(error_of(minimal, {"particles.l0=-0.01"}), Catch::Contains("expected a finite number > 0"));
+  const std::string column = error_of(minimal, {"geometry.column_width=0.8"});
+  CHECK_THAT(column, Catch::Contains("geometry.column_width"));
+  CHECK_THAT(column, Catch::Contains("no wider than the tank"));
+  CHECK_THAT(error_of(minimal + "[solver]\ntolerance = nan\n"), Catch::Contains("finite"));
+  CHECK_THAT(error_of(minimal + "[soil]\nmodel = \"grains\"\ncentre_x = 0.59\n"), Catch::Contains("soil.centre_x"));
+}
+
+TEST_CASE("an unknown policy name lists the valid names", "[config]") {
+  const std::string e = error_of(minimal + "[policies]\nradius = \"avg\"\n");
+  CHECK_THAT(e, Catch::Contains("policies.radius"));
+  CHECK_THAT(e, Catch::Contains("uniform"));
+  CHECK_THAT(e, Catch::Contains("averaged"));
+  CHECK_THAT(error_of(minimal, {"solver.name=nosuch"}), Catch::Contains("eigen_cg_ic"));
+}
+
+TEST_CASE("a syntax error names the line", "[config]") {
+  CHECK_THAT(error_of(minimal + "[fluid\n"), Catch::Contains("case.toml:13"));
+  CHECK_THAT(error_of(minimal + "[fluid\n"), Catch::Contains("syntax"));
+}
+
+TEST_CASE("--set overrides any key, bare words are strings", "[config]") {
+  const RunConfig c = parse_config(minimal, "case.toml", {"policies.radius=averaged", "time.end=0.5",
+                                                          "output.snapshot_times=[0.1, 0.57]"});
+  CHECK(c.policies.radius == "averaged");
+  CHECK(c.time.end == 0.5);
+  CHECK(c.output.snapshot_times == std::vector<double>{0.1, 0.57});
+  CHECK_THAT(error_of(minimal, {"policies.radius"}), Catch::Contains("section.key=value"));
+}
+
+TEST_CASE("resolved.toml reproduces the effective config", "[config]") {
+  RunConfig c = parse_config(minimal + "[[probes]]\nname = \"floor\"\nx = 0.1\ny = 0.01\n", "case.toml",
+                             {"policies.weight=length_ratio"});
+  const RunConfig again = parse_config(to_toml(c), "case.toml");
+  CHECK(to_toml(again) == to_toml(c));
+  CHECK(again.policies.weight == "length_ratio");
+  REQUIRE(again.probes.size() == 1);
+  CHECK(again.probes[0].name == "floor");
+}

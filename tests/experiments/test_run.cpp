@@ -1,0 +1,119 @@
+// Whole runs: a valid run folder (VTK XML, CSV, summary), and short regression versions of the water
+// experiments (coarse dam break against Martin & Moyce, coarse hydrostatic tank) for classic and EMPS policies.
+#include "experiments/src/config.hpp"
+#include "experiments/src/runner.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace mpslab;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+nlohmann::json run(const std::string& name, const std::vector<std::string>& overrides,
+                   const std::string& experiment = "dam_break") {
+  const std::string config =
+      std::string(MPSLAB_SOURCE_DIR) + "/experiments/" + experiment + "/" + experiment + ".toml";
+  RunConfig c = load_config(config, overrides);
+  c.output.progress = false;
+  const std::string folder = std::string(MPSLAB_BINARY_DIR) + "/test_runs/" + name;
+  fs::remove_all(folder);
+  const RunOutcome outcome = run_simulation(c, folder);
+  INFO(outcome.message);
+  REQUIRE(outcome.exit_code == 0);
+  return nlohmann::json::parse(slurp(fs::path(folder) / "summary.json"));
+}
+
+const std::vector<std::string> coarse_dam_break{"particles.l0=0.01", "time.end=0.26", "output.snapshot_times=[0.0]"};
+const std::vector<std::string> emps{"policies.radius=averaged", "policies.weight=length_ratio",
+                                    "policies.gradient=directional", "policies.divergence=directional",
+                                    "policies.laplacian=instantaneous", "policies.free_surface=area",
+                                    "policies.constraint=divergence", "solver.name=eigen_bicgstab_ilut"};
+
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+} // namespace
+
+TEST_CASE("a water run writes a complete run folder", "[run]") {
+  const auto s = run("folder", {"particles.l0=0.01", "time.end=0.02", "output.snapshot_times=[0.0, 0.013]",
+                                "output.timeseries_interval=0.005"});
+  const fs::path folder = fs::path(MPSLAB_BINARY_DIR) / "test_runs/folder";
+  CHECK(s["status"] == "completed");
+  CHECK(s["counts"]["fluid"] == 200);
+  CHECK(s["counts"]["wall"].get<int>() > 0);
+  CHECK(s["timing"]["us_per_particle_step"].get<double>() > 0);
+  CHECK(s["build"]["build_type"].is_string());
+  CHECK(fs::exists(folder / "resolved.toml"));
+  // The time series: header, rows at the interval, NaN for soil without soil.
+  std::ifstream csv(folder / "timeseries.csv");
+  std::string header, row, last;
+  std::getline(csv, header);
+  CHECK_THAT(header, Catch::StartsWith("t,dt,front_x,fluid_kinetic_energy,soil_kinetic_energy,ppe_iterations"));
+  int rows = 0;
+  while (std::getline(csv, row)) {
+    ++rows;
+    last = row;
+  }
+  CHECK(rows == 5);
+  CHECK_THAT(last, Catch::StartsWith("0.02,"));
+  CHECK_THAT(last, Catch::Contains(",nan,"));
+  // Snapshots at exactly 0 and 0.013 s, one .pvd series, well-formed VTK XML with every field.
+  const std::string pvd = slurp(folder / "snapshot.pvd");
+  CHECK_THAT(pvd, Catch::Contains("timestep=\"0.013\""));
+  const std::string vtu = slurp(folder / "snapshot_0001.vtu");
+  CHECK_THAT(vtu, Catch::Contains("<VTKFile type=\"UnstructuredGrid\""));
+  const auto points = s["counts"]["total"].get<int>();
+  CHECK_THAT(vtu, Catch::Contains("NumberOfPoints=\"" + std::to_string(points) + "\""));
+  for (const char* field : {"kind", "diameter", "density", "pressure", "velocity", "group", "free_surface"})
+    CHECK_THAT(vtu, Catch::Contains(std::string("Name=\"") + field + "\""));
+  CHECK_THAT(vtu, Catch::EndsWith("</VTKFile>\n"));
+}
+
+TEST_CASE("coarse dam break follows Martin & Moyce (classic and EMPS)", "[run][regression]") {
+  // l0 = a/10 is four times coarser than the experiment's target; the bounds are this resolution's.
+  const auto classic = run("dam_classic", coarse_dam_break);
+  const auto& v = classic["validation"];
+  WARN("classic: rms " << v["martin_moyce_rms_rel_error"] << ", shifted " << v["martin_moyce_shifted_rms_rel_error"]
+                       << " at dT " << v["martin_moyce_best_shift"] << ", volume drift " << v["volume_drift"]);
+  CHECK(v["martin_moyce_rms_rel_error"].get<double>() < 0.25);
+  CHECK(v["martin_moyce_shifted_rms_rel_error"].get<double>() < 0.08);
+  CHECK(std::abs(v["volume_drift"].get<double>()) < 0.05);
+  CHECK(classic["escaped"] == 0);
+
+  const auto e = run("dam_emps", coarse_dam_break + emps);
+  const auto& w = e["validation"];
+  WARN("EMPS: rms " << w["martin_moyce_rms_rel_error"] << ", shifted " << w["martin_moyce_shifted_rms_rel_error"]
+                    << ", volume drift " << w["volume_drift"] << ", area drift " << w["area_drift"]);
+  CHECK(w["martin_moyce_rms_rel_error"].get<double>() < 0.25);
+  CHECK(std::abs(w["area_drift"].get<double>()) < 0.15);
+}
+
+TEST_CASE("coarse hydrostatic tank: probe pressure near rho g h", "[run][regression]") {
+  for (const std::string constraint : {"density", "divergence", "mixed"}) {
+    const auto s = run("hydro_" + constraint,
+                       {"particles.l0=0.01", "time.end=0.6", "output.hydrostatic_window=0.3",
+                        "policies.constraint=" + constraint},
+                       "hydrostatic");
+    const auto& v = s["validation"];
+    WARN(constraint << ": mean error " << v["hydrostatic_mean_rel_error"] << ", std " << v["hydrostatic_std_rel"]
+                    << ", volume drift " << v["volume_drift"]);
+    // Classic density-source MPS has the known spiky pressure here (std > 100 % of rho g h at l0 = h/20): its mean
+    // is held to 30 %, the divergence and mixed sources to 10 % (measured: -17 %, +2.7 %, +1.4 %).
+    CHECK(std::abs(v["hydrostatic_mean_rel_error"].get<double>()) < (constraint == "density" ? 0.3 : 0.1));
+  }
+}
