@@ -24,10 +24,12 @@ struct DirectionalDivergence {
   template <int D>
   double at(std::size_t i, std::span<const NeighbourPair<D>> pairs, std::span<const Vec<D>> u,
             const ReferenceValues& /*ref*/) const {
-    Vec<D> sum = Vec<D>::Zero();
-    for (const auto& pair : pairs)
-      sum += ((pair.w_n / (pair.dist * pair.dist)) * (u[pair.j] - u[i])).cwiseProduct(pair.r);
-    const Vec<D> n_k = directional_number_density_of<D>(pairs);
+    Vec<D> sum = Vec<D>::Zero(), n_k = Vec<D>::Zero(); // one pass: the sum and n_{k,i} together
+    for (const auto& pair : pairs) {
+      const double w_over_r2 = pair.w_n / (pair.dist * pair.dist);
+      sum += (w_over_r2 * (u[pair.j] - u[i])).cwiseProduct(pair.r);
+      n_k += w_over_r2 * pair.r.cwiseAbs2();
+    }
     double div = 0.0;
     for (int k = 0; k < D; ++k)
       if (n_k[k] > 0.0)

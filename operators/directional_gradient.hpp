@@ -24,10 +24,12 @@ struct DirectionalGradient {
   template <int D>
   Vec<D> at(std::size_t i, std::span<const NeighbourPair<D>> pairs, std::span<const double> p,
             std::span<const double> p_hat, const ReferenceValues& /*ref*/) const {
-    Vec<D> sum = Vec<D>::Zero();
-    for (const auto& pair : pairs)
-      sum += ((p[pair.j] - p_hat[i]) * pair.w_n / (pair.dist * pair.dist)) * pair.r;
-    const Vec<D> n_k = directional_number_density_of<D>(pairs);
+    Vec<D> sum = Vec<D>::Zero(), n_k = Vec<D>::Zero(); // one pass: the sum and n_{k,i} together
+    for (const auto& pair : pairs) {
+      const double w_over_r2 = pair.w_n / (pair.dist * pair.dist);
+      sum += ((p[pair.j] - p_hat[i]) * w_over_r2) * pair.r;
+      n_k += w_over_r2 * pair.r.cwiseAbs2();
+    }
     Vec<D> grad;
     for (int k = 0; k < D; ++k)
       grad[k] = n_k[k] > 0.0 ? sum[k] / n_k[k] : 0.0;
