@@ -23,3 +23,6 @@ mpslab_layer_tests(experiments mpslab_experiments)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/CMakeLists.txt)
   add_subdirectory(mpi)
 endif()
+
+add_test(NAME "cli: exit codes and messages" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
+         $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})

@@ -15,14 +15,7 @@ struct RunArguments {
   std::vector<std::string> extras; // PETSc options
 };
 
-struct OperatorsArguments {
-  std::string cloud;
-  std::vector<std::string> policies;
-  std::string out;
-};
-
 int run_command(const RunArguments& args, int& argc, char**& argv);
 int list_command(std::ostream& out);
-int operators_command(const OperatorsArguments& args);
 
 } // namespace mpslab

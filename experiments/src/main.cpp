@@ -1,10 +1,12 @@
 // The mpslab command line (CLI11 lives in this one translation unit).
 //   mpslab run CONFIG.toml [--out DIR] [--set section.key=value ...]   one simulation
 //   mpslab list                                                      every policy per axis and every solver
+//   mpslab operators CLOUD.csv --policy axis=name ... --out VALUES.csv   operators on a hand-made cloud
 //   mpslab --version
 // Exit codes: 0 success, 2 bad input (nothing runs), 3 a fault during the run.
 #include "experiments/src/build_info.hpp"
 #include "experiments/src/commands.hpp"
+#include "experiments/src/operators_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -28,6 +30,13 @@ int main(int argc, char** argv) {
 
   CLI::App* list = app.add_subcommand("list", "list every policy per axis and every linear solver");
 
+  OperatorsCommandArguments op_args;
+  CLI::App* ops = app.add_subcommand("operators", "evaluate every operator on a particle cloud (CSV)");
+  ops->add_option("cloud", op_args.cloud_path, "cloud CSV with columns x, y, diameter, kind, u, v, p")->required();
+  ops->add_option("--policy", op_args.policies, "axis=name or parameter=value, e.g. radius=averaged (repeatable)");
+  ops->add_option("--out", op_args.out_path, "output CSV (default: standard output)");
+  ops->add_option("--l0", op_args.l0, "l0 for the uniform radius (default: the smallest fluid diameter)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -39,6 +48,7 @@ int main(int argc, char** argv) {
     return run_command(run_args, argc, argv);
   }
   if (*list) return list_command(std::cout);
+  if (*ops) return run_operators_command(op_args, std::cout, std::cerr);
   std::cout << app.help();
   return 0;
 }
