@@ -186,6 +186,21 @@ void measure(const Settings& s, const Arrangement& arrangement, int n,
           }(),
           ...);
     }(static_cast<policy_types_t<GradientPolicy>*>(nullptr));
+    {
+      // Diagnostic, not a policy: the classic gradient with p_i in place of p^_i, (d/n0) sum (p_j -
+      // p_i) r w / r^2, to separate what the minimum pressure adds to the classic gradient's error
+      // from the normalisation's share.
+      ErrorNorm norm;
+      for (std::size_t i : inside) {
+        Vec<2> sum = Vec<2>::Zero();
+        for (const auto& pair : list.of(i))
+          sum += ((p[pair.j] - p[i]) * pair.w_n / (pair.dist * pair.dist)) * pair.r;
+        const Vec<2> value = ref.n0[i] > 0.0 ? Vec<2>(sum * (2.0 / ref.n0[i])) : Vec<2>::Zero();
+        const Vec<2> exact = field.grad_p(cloud.position[i]);
+        norm.add((value - exact).norm(), exact.norm());
+      }
+      record("gradient", "classic_without_p_min (diagnostic)", norm);
+    }
     [&]<class... Dv>(std::tuple<Dv...>*) {
       (
           [&] {
