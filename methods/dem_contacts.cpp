@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 namespace mpslab {
@@ -24,27 +25,51 @@ SpringDashpotContacts::SpringDashpotContacts(const DemParameters& params, double
       zeta_soil_(damping_ratio_for_restitution(params.soil_soil.restitution)),
       zeta_wall_(damping_ratio_for_restitution(params.soil_wall.restitution)) {}
 
-std::vector<DemContact> SpringDashpotContacts::candidates(const SoilMembers& soil) const {
+void SpringDashpotContacts::rebuild_neighbour_pairs(const SoilMembers& soil) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (double L : soil.diameter)
+    smallest = std::min(smallest, L);
+  skin_ = params_.neighbour_skin * smallest;
+  const double skin = skin_;
+  const auto reach = [skin](double a, double b) { return 0.5 * (a + b) + skin; };
+  CellGridSearch<2, decltype(reach)> search(soil.position, soil.diameter, reach);
+  neighbour_pairs_.clear();
+  for (std::size_t i = 0; i < soil.size(); ++i) {
+    const std::size_t first = neighbour_pairs_.size();
+    search.for_each_neighbour(i, [&](std::size_t j, const Vec<2>&, double) {
+      if (j > i && soil.body[j] != soil.body[i])
+        neighbour_pairs_.emplace_back(i, j);
+    });
+    std::sort(neighbour_pairs_.begin() + static_cast<long>(first), neighbour_pairs_.end());
+  }
+  reference_position_ = soil.position;
+}
+
+std::vector<DemContact> SpringDashpotContacts::candidates(const SoilMembers& soil) {
+  // Verlet list: valid while no member has moved by more than half the skin since it was built.
+  bool rebuild = reference_position_.size() != soil.size();
+  for (std::size_t i = 0; i < soil.size() && !rebuild; ++i)
+    rebuild = (soil.position[i] - reference_position_[i]).squaredNorm() > 0.25 * skin_ * skin_;
+  if (rebuild)
+    rebuild_neighbour_pairs(soil);
   std::vector<DemContact> found;
-  const auto touching = [](double a, double b) { return 0.5 * (a + b); };
-  CellGridSearch<2, decltype(touching)> search(soil.position, soil.diameter, touching);
+  std::size_t pair = 0;
   for (std::size_t i = 0; i < soil.size(); ++i) {
     const double r = 0.5 * soil.diameter[i];
     const Vec<2>& x = soil.position[i];
-    if (x.x() < r)
-      found.push_back({i, static_cast<long>(TankWall::left)});
-    if (tank_width_ - x.x() < r)
-      found.push_back({i, static_cast<long>(TankWall::right)});
+    // Partner codes in increasing order: floor (-3), right (-2), left (-1), then members j > i.
     if (x.y() < r)
       found.push_back({i, static_cast<long>(TankWall::floor)});
-    search.for_each_neighbour(i, [&](std::size_t j, const Vec<2>&, double) {
-      if (j > i && soil.body[j] != soil.body[i])
+    if (tank_width_ - x.x() < r)
+      found.push_back({i, static_cast<long>(TankWall::right)});
+    if (x.x() < r)
+      found.push_back({i, static_cast<long>(TankWall::left)});
+    for (; pair < neighbour_pairs_.size() && neighbour_pairs_[pair].first == i; ++pair) {
+      const std::size_t j = neighbour_pairs_[pair].second;
+      if (r + 0.5 * soil.diameter[j] - (soil.position[j] - x).norm() > 0.0) // overlap, as resolve()
         found.push_back({i, static_cast<long>(j)});
-    });
+    }
   }
-  std::sort(found.begin(), found.end(), [](const DemContact& a, const DemContact& b) {
-    return std::tie(a.i, a.partner) < std::tie(b.i, b.partner);
-  });
   return found;
 }
 

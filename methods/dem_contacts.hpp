@@ -13,6 +13,8 @@
 // omega_j) dt, M_r = -k_r theta_r, k_r = k_t R*^2 (Iwashita & Oda 1998), capped at mu_r R* F_n
 // (slip resets theta_r); torque M_r on the body of i, -M_r on the body of j. Members of one body
 // never contact each other. Contacts are kept sorted by (i, partner), so sums are deterministic.
+// Candidate pairs come from a Verlet list (cell grid with a skin, rebuilt once a member has moved
+// by half the skin): the contacts found are exactly those of a fresh search.
 #pragma once
 
 #include "methods/dem_parameters.hpp"
@@ -21,6 +23,7 @@
 
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace mpslab {
@@ -65,13 +68,18 @@ private:
   void resolve(const PairGeometry& g, const ContactLaw& law, double zeta, double reduced_mass,
                bool is_new, double dt, DemContact& contact, BodyLoad& load_i,
                BodyLoad* load_j) const;
-  std::vector<DemContact> candidates(const SoilMembers& soil) const;
+  std::vector<DemContact> candidates(const SoilMembers& soil);
+  void rebuild_neighbour_pairs(const SoilMembers& soil);
 
   DemParameters params_;
   double tank_width_;
   double zeta_soil_;
   double zeta_wall_;
   std::vector<DemContact> contacts_;
+  // Verlet list of member pairs (i < j, different bodies) closer than (L_i + L_j)/2 + skin, sorted.
+  std::vector<std::pair<std::size_t, std::size_t>> neighbour_pairs_;
+  std::vector<Vec<2>> reference_position_;
+  double skin_ = 0.0;
 };
 
 } // namespace mpslab

@@ -48,6 +48,9 @@ struct DemParameters {
   // damping-force jump at first touch (at dt = t_c/50, e = 0.2: worst-case restitution error 4.5 %
   // without, 0.4 % with). A choice.
   bool onset_damping_correction = true;
+  // Skin of the contact candidate list, as a fraction of the smallest soil diameter. Performance
+  // only: the contacts found do not depend on it.
+  double neighbour_skin = 0.2;
 };
 
 } // namespace mpslab

@@ -44,6 +44,7 @@ void validate_dem_parameters(const DemParameters& params, double tank_width) {
               std::to_string(DemParameters::max_dt_fraction) + "] of t_c)");
   require(params.max_overlap_fraction > 0.0, "max_overlap_fraction must be > 0");
   require(params.initial_overlap_tolerance >= 0.0, "initial_overlap_tolerance must be >= 0");
+  require(params.neighbour_skin > 0.0, "neighbour_skin must be > 0");
   require(tank_width > 0.0, "tank width must be > 0");
 }
 

@@ -58,16 +58,23 @@ RigidBody make_rigid_body(int group, std::vector<std::size_t> members, const Soi
 }
 
 void set_member_velocities(const RigidBody& body, SoilMembers& soil) {
+  const double c = std::cos(body.angle), s = std::sin(body.angle);
   for (std::size_t k = 0; k < body.members.size(); ++k) {
     const std::size_t m = body.members[k];
-    soil.velocity[m] = body.velocity + cross(body.angular_velocity, body.offset(k));
+    const Vec<2>& q = body.body_offset[k];
+    const Vec<2> offset(c * q.x() - s * q.y(), s * q.x() + c * q.y());
+    soil.velocity[m] = body.velocity + cross(body.angular_velocity, offset);
     soil.angular_velocity[m] = body.angular_velocity;
   }
 }
 
 void place_members(const RigidBody& body, SoilMembers& soil) {
-  for (std::size_t k = 0; k < body.members.size(); ++k)
-    soil.position[body.members[k]] = body.centre + body.offset(k);
+  const double c = std::cos(body.angle), s = std::sin(body.angle);
+  for (std::size_t k = 0; k < body.members.size(); ++k) {
+    const Vec<2>& q = body.body_offset[k];
+    soil.position[body.members[k]] =
+        body.centre + Vec<2>(c * q.x() - s * q.y(), s * q.x() + c * q.y());
+  }
   set_member_velocities(body, soil);
 }
 
