@@ -30,3 +30,8 @@ endif()
 add_executable(operator_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/operator_accuracy.cpp)
 target_link_libraries(operator_accuracy PRIVATE mpslab_experiments GSL::gsl)
 set_target_properties(operator_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The linear-solver comparison (experiments/solver_comparison/README.md).
+add_executable(solver_comparison ${CMAKE_CURRENT_SOURCE_DIR}/solver_comparison/solver_comparison.cpp)
+target_link_libraries(solver_comparison PRIVATE mpslab_linear_solvers GSL::gsl)
+set_target_properties(solver_comparison PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -17,17 +17,15 @@ struct RegistryEntry {
 };
 
 constexpr std::array registry{
-    RegistryEntry{"eigen_cg_jacobi",
-                  "Eigen conjugate gradients, Jacobi preconditioner (symmetric only)", true,
+    RegistryEntry{"eigen_cg_jacobi", "Eigen conjugate gradients, Jacobi preconditioner", true,
                   make_eigen_cg_jacobi},
-    RegistryEntry{"eigen_cg_ic", "Eigen conjugate gradients, incomplete Cholesky (symmetric only)",
-                  true, make_eigen_cg_ic},
+    RegistryEntry{"eigen_cg_ic", "Eigen conjugate gradients, incomplete Cholesky", true,
+                  make_eigen_cg_ic},
     RegistryEntry{"eigen_bicgstab_jacobi", "Eigen BiCGSTAB, Jacobi preconditioner", false,
                   make_eigen_bicgstab_jacobi},
     RegistryEntry{"eigen_bicgstab_ilut", "Eigen BiCGSTAB, incomplete LU with threshold (ILUT)",
                   false, make_eigen_bicgstab_ilut},
-    RegistryEntry{"cholmod", "SuiteSparse CHOLMOD supernodal Cholesky, direct (symmetric only)",
-                  true, make_cholmod},
+    RegistryEntry{"cholmod", "SuiteSparse CHOLMOD supernodal Cholesky, direct", true, make_cholmod},
     RegistryEntry{"umfpack", "SuiteSparse UMFPACK multifrontal LU, direct", false, make_umfpack},
     RegistryEntry{"petsc", "PETSc KSP, MPI-distributed; method and PC from -ppe_ options", false,
                   make_petsc},
