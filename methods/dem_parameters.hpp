@@ -38,8 +38,9 @@ struct DemParameters {
   double dt_fraction = 1.0 / 20.0;
   static constexpr double max_dt_fraction = 1.0 / 10.0;
   // Fault detection: an overlap beyond this fraction of the smaller diameter of the pair stops the
-  // run.
-  double max_overlap_fraction = 0.1;
+  // run. A 2.5 cm grain at 1 m/s on a wall overlaps 1.2 %; a 19-member group (its whole mass behind
+  // one 0.5 cm member) about 6 %, and 12 % at 2 m/s.
+  double max_overlap_fraction = 0.2;
   // Overlap (fraction of the smaller diameter) still accepted at start, for piles built exactly
   // touching.
   double initial_overlap_tolerance = 1e-6;

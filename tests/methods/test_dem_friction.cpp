@@ -95,3 +95,34 @@ TEST_CASE("an oblique impact with friction conserves momentum and spins both gra
   CHECK(cloud.angular_velocity[1] > 0.0);
   CHECK(soil.kinetic_energy() < e0);
 }
+
+TEST_CASE("a disc on an incline rolls at 2/3 g sin(theta) or slides at g (sin - mu cos)",
+          "[dem][friction]") {
+  // The incline as a tilted field on the floor: a = g (sin theta, -cos theta). Rolling without
+  // slipping needs a friction force m g sin(theta) / 3 <= mu m g cos(theta), i.e. tan(theta) <= 3
+  // mu: static friction (the tangential spring) holds the contact point; beyond, the disc slides
+  // and spins up.
+  for (const double theta_deg : {20.0, 60.0}) {
+    const double theta = theta_deg * M_PI / 180.0;
+    DemParameters params;
+    params.initial_overlap_tolerance = 1e-3;
+    const double rest = rho * L * L * g * std::cos(theta) / params.soil_wall.normal_stiffness;
+    ParticleCloud<2> cloud;
+    cloud.add(ParticleKind::soil, L, rho, Vec<2>(0.1, 0.5 * L - rest));
+    SoilIntegrator soil(cloud, params, 10.0);
+    const std::vector<Vec<2>> field(1, g * Vec<2>(std::sin(theta), -std::cos(theta)));
+    const double t = 0.2;
+    for (int step = 0; step < 200; ++step)
+      soil.advance(cloud, field, 1e-3);
+    const bool rolls = std::tan(theta) <= 3.0 * mu;
+    const double expected = rolls ? 2.0 / 3.0 * g * std::sin(theta) * t
+                                  : g * (std::sin(theta) - mu * std::cos(theta)) * t;
+    INFO("theta = " << theta_deg << " deg, " << (rolls ? "rolling" : "sliding"));
+    CHECK(cloud.velocity[0].x() == Approx(expected).epsilon(1e-3));
+    const double slip = cloud.velocity[0].x() + cloud.angular_velocity[0] * 0.5 * L;
+    if (rolls)
+      CHECK(std::abs(slip) < 1e-3 * expected);
+    else
+      CHECK(slip > 0.1 * expected);
+  }
+}
