@@ -9,6 +9,7 @@
 // below mu ~ 0.55 (slow loading) to 0.7 (sudden gravity). So the pile is tested with mu = 0.7, and
 // with the default mu = 0.5 plus rolling resistance mu_r = 0.05; the default without rolling
 // resistance is reported (it spreads), not asserted.
+#include "methods/hex_cluster.hpp"
 #include "methods/soil_integrator.hpp"
 
 #include <catch2/catch.hpp>
@@ -76,4 +77,56 @@ TEST_CASE("report: the pile at default mu = 0.5 without rolling resistance", "[d
   WARN("3-2-1 pile, mu = 0.5, no rolling resistance, after 1 s: largest displacement "
        << pile.moved / L << " L, kinetic energy " << pile.kinetic_energy << " J/m");
   CHECK(std::isfinite(pile.moved));
+}
+
+namespace {
+
+// The seed pile centred at x = 40 cm in the 60 cm tank, settled for 1 s; grains or 19-member
+// groups.
+PileOutcome settle_seed_pile(const DemParameters& params, bool groups) {
+  ParticleCloud<2> cloud;
+  const double h = 0.5 * std::sqrt(3.0) * L, member = L / 5.0;
+  const int rows[] = {9, 8, 7, 6};
+  int group = 0;
+  for (int row = 0; row < 4; ++row)
+    for (int k = 0; k < rows[row]; ++k) {
+      const double x = 0.4 + (k - 0.5 * (rows[row] - 1)) * L;
+      if (groups)
+        add_hex_cluster(
+            cloud, {Vec<2>(x, hex_cluster_half_height(member) + row * h), member, 3500.0, group++});
+      else
+        cloud.add(ParticleKind::soil, L, rho, Vec<2>(x, 0.5 * L + row * h));
+    }
+  SoilIntegrator soil(cloud, params, 0.6);
+  const auto start = soil.bodies();
+  soil.settle(cloud, Vec<2>(0.0, -g), 1.0);
+  PileOutcome outcome;
+  for (std::size_t b = 0; b < start.size(); ++b)
+    outcome.moved = std::max(outcome.moved, (soil.bodies()[b].centre - start[b].centre).norm());
+  outcome.kinetic_energy = soil.kinetic_energy();
+  outcome.max_relative_overlap = soil.max_relative_overlap();
+  return outcome;
+}
+
+} // namespace
+
+TEST_CASE("the seed pile of 19-member groups stays at rest with the defaults",
+          "[dem][pile][rigid]") {
+  const PileOutcome pile = settle_seed_pile(DemParameters{}, true);
+  INFO("largest displacement " << pile.moved / L << " D, kinetic energy " << pile.kinetic_energy);
+  CHECK(pile.moved < 0.01 * L);
+  CHECK(pile.kinetic_energy < 1e-9 * rho * L * L * g * L);
+}
+
+TEST_CASE("the seed pile of round grains needs rolling resistance to stay", "[dem][pile]") {
+  DemParameters rolling;
+  rolling.soil_soil.rolling_friction = rolling.soil_wall.rolling_friction = 0.1;
+  const PileOutcome held = settle_seed_pile(rolling, false);
+  CHECK(held.moved < 0.01 * L);
+  CHECK(held.kinetic_energy < 1e-9 * rho * L * L * g * L);
+  const PileOutcome free = settle_seed_pile(DemParameters{}, false);
+  WARN("seed pile 9-8-7-6 of 2.5 cm grains after 1 s dry: with mu_r = 0.1 largest displacement "
+       << held.moved / L << " D; defaults (mu = 0.5, mu_r = 0): " << free.moved / L
+       << " D, kinetic energy " << free.kinetic_energy << " J/m (still rolling)");
+  CHECK(std::isfinite(free.kinetic_energy));
 }
