@@ -28,7 +28,9 @@ endif()
 
 # The operator-accuracy study (experiments/operator_accuracy/README.md).
 add_executable(operator_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/operator_accuracy.cpp)
-target_link_libraries(operator_accuracy PRIVATE mpslab_experiments GSL::gsl)
+target_link_libraries(operator_accuracy PRIVATE mpslab_operators GSL::gsl)
+target_compile_definitions(operator_accuracy PRIVATE MPSLAB_GIT_REVISION="${MPSLAB_GIT_REVISION}"
+                           MPSLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 set_target_properties(operator_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The linear-solver comparison (experiments/solver_comparison/README.md).

@@ -8,7 +8,6 @@
 //
 // Writes DIR/errors.csv (one line per arrangement, neighbour list, operator, policy, field and
 // resolution), DIR/fits.csv (observed orders with standard errors) and DIR/run.txt (what ran).
-#include "experiments/src/build_info.hpp"
 #include "operators/policies.hpp"
 
 #include <gsl/gsl_fit.h>
@@ -366,13 +365,13 @@ int main(int argc, char** argv) {
          << (round_off ? "exact to round-off" : "") << '\n';
   }
 
-  const BuildInfo build = build_info();
   std::ofstream run(s.out + "/run.txt");
   run << "command:";
   for (int k = 0; k < argc; ++k)
     run << ' ' << argv[k];
-  run << "\ngit_revision: " << build.git_revision << "\ncompiler: " << build.compiler
-      << "\nbuild_type: " << build.build_type << "\nre_n: " << s.re_n << "\nre_lap: " << s.re_lap
-      << "\nseed: " << s.seed << "\ngrain_ratio: " << s.grain_ratio << "\nbox: " << s.box << " m\n";
+  run << "\ngit_revision: " << MPSLAB_GIT_REVISION << " (at configure time)\ncompiler: GNU "
+      << __VERSION__ << "\nbuild_type: " << MPSLAB_BUILD_TYPE << "\nre_n: " << s.re_n
+      << "\nre_lap: " << s.re_lap << "\nseed: " << s.seed << "\ngrain_ratio: " << s.grain_ratio
+      << "\nbox: " << s.box << " m\n";
   return 0;
 }
