@@ -69,33 +69,42 @@ def write_table(fits, run_info, out):
 
 
 def plot(errors, out):
+    """One figure per operator and field: a panel per one-size arrangement and, for two sizes, one per list."""
     series = defaultdict(list)  # (operator, field) -> rows
     for row in errors:
         series[(row["operator"], row["field"])].append(row)
-    arrangements = list(dict.fromkeys(r["arrangement"] for r in errors))
+    panels = list(dict.fromkeys((r["arrangement"], r["list"]) for r in errors))
+    policies = list(dict.fromkeys(r["policy"] for r in errors))
+    colour = {policy: f"C{k}" for k, policy in enumerate(policies)}
+    columns = 4
+    rows_of_panels = -(-len(panels) // columns)
     for (operator, field), rows in series.items():
-        fig, axes = plt.subplots(1, len(arrangements), figsize=(4.2 * len(arrangements), 4.0), sharey=True)
-        for ax, arrangement in zip(axes, arrangements):
+        fig, axes = plt.subplots(rows_of_panels, columns, figsize=(4.2 * columns, 3.6 * rows_of_panels),
+                                 sharey=True, squeeze=False)
+        l0 = sorted({float(r["l0"]) for r in rows})
+        for ax, (arrangement, list_name) in zip(axes.flat, panels):
             lines = defaultdict(list)
             for r in rows:
-                if r["arrangement"] == arrangement:
-                    lines[(r["list"], r["policy"])].append((float(r["l0"]), max(float(r["l2"]), 1e-16)))
-            for (list_name, policy), points in sorted(lines.items()):
+                if (r["arrangement"], r["list"]) == (arrangement, list_name):
+                    lines[r["policy"]].append((float(r["l0"]), max(float(r["l2"]), 1e-16)))
+            for policy, points in lines.items():
                 points.sort()
-                label = policy if arrangement != "two_size" else f"{policy} [{list_name}]"
-                ax.loglog([p[0] for p in points], [p[1] for p in points], marker="o", ms=3, label=label)
-            l0 = sorted({float(r["l0"]) for r in rows})
+                ax.loglog([p[0] for p in points], [p[1] for p in points], marker="o", ms=3, color=colour[policy],
+                          label=policy)
             for slope, style in ((1, ":"), (2, "--")):
-                ref = [1e-2 * (x / l0[-1]) ** slope for x in l0]
-                ax.loglog(l0, ref, "k" + style, lw=0.8, label=f"slope {slope}")
-            ax.set_title(ARRANGEMENT_TITLES.get(arrangement, arrangement))
+                ax.loglog(l0, [1e-2 * (x / l0[-1]) ** slope for x in l0], "k" + style, lw=0.8, label=f"slope {slope}")
+            title = ARRANGEMENT_TITLES.get(arrangement, arrangement)
+            ax.set_title(title if arrangement != "two_size" else f"{title}\n{list_name} list", fontsize=9)
             ax.set_xlabel("l0 (box = 1)")
             ax.grid(True, which="both", lw=0.3)
             ax.legend(fontsize=6)
-        axes[0].set_ylabel(f"relative L2 error of the {operator}")
+        for ax in axes.flat[len(panels):]:
+            ax.axis("off")
+        for ax in axes[:, 0]:
+            ax.set_ylabel(f"relative L2 error ({operator})")
         fig.suptitle(f"{operator} of the {field} field")
         fig.tight_layout()
-        fig.savefig(out / f"error_{operator}_{field}.png", dpi=110)
+        fig.savefig(out / f"error_{operator}_{field}.png", dpi=100)
         plt.close(fig)
 
 
