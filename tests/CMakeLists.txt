@@ -26,3 +26,5 @@ endif()
 
 add_test(NAME "cli: exit codes and messages" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
          $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})
+add_test(NAME "cli: sweeps (run, resume, shards, bad input)" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep.sh
+         $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})

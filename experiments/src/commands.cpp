@@ -4,6 +4,7 @@
 #include "experiments/src/particle_file.hpp"
 #include "experiments/src/policy_names.hpp"
 #include "experiments/src/runner.hpp"
+#include "experiments/src/sweep.hpp"
 #include "linear_solvers/petsc_session.hpp"
 
 #include <fmt/format.h>
@@ -64,6 +65,28 @@ int list_command(std::ostream& out) {
     for (const auto& e : axis.entries) out << fmt::format("  {:<18} {}\n", e.name, e.description);
   }
   return 0;
+}
+
+int sweep_command(const SweepArguments& args) {
+  SweepOptions options;
+  SweepPlan plan;
+  try {
+    plan = load_sweep(args.sweep, args.overrides);
+    parse_shard(args.shard, options.shard_index, options.shard_count);
+  } catch (const ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  options.folder = args.out;
+  options.jobs = args.jobs;
+  options.extra_overrides = args.overrides;
+  options.mpslab = std::filesystem::read_symlink("/proc/self/exe").string();
+  try {
+    return run_sweep(plan, options) == 0 ? 0 : 3;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
 }
 
 } // namespace mpslab

@@ -15,7 +15,16 @@ struct RunArguments {
   std::vector<std::string> extras; // PETSc options
 };
 
+struct SweepArguments {
+  std::string sweep;
+  std::string out;
+  int jobs = 1;
+  std::string shard = "1/1";
+  std::vector<std::string> overrides;
+};
+
 int run_command(const RunArguments& args, int& argc, char**& argv);
 int list_command(std::ostream& out);
+int sweep_command(const SweepArguments& args);
 
 } // namespace mpslab

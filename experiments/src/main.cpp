@@ -2,6 +2,7 @@
 //   mpslab run CONFIG.toml [--out DIR] [--set section.key=value ...]   one simulation
 //   mpslab list                                                      every policy per axis and every solver
 //   mpslab operators CLOUD.csv --policy axis=name ... --out VALUES.csv   operators on a hand-made cloud
+//   mpslab sweep SWEEP.toml [--out DIR] [--jobs N] [--shard k/n]     an ablation sweep
 //   mpslab --version
 // Exit codes: 0 success, 2 bad input (nothing runs), 3 a fault during the run.
 #include "experiments/src/build_info.hpp"
@@ -37,6 +38,15 @@ int main(int argc, char** argv) {
   ops->add_option("--out", op_args.out_path, "output CSV (default: standard output)");
   ops->add_option("--l0", op_args.l0, "l0 for the uniform radius (default: the smallest fluid diameter)");
 
+  SweepArguments sweep_args;
+  CLI::App* sweep = app.add_subcommand("sweep", "run the Cartesian product of a sweep file (resumable)");
+  sweep->add_option("sweep", sweep_args.sweep, "sweep file: base = CONFIG plus a [sweep] table of lists")->required();
+  sweep->add_option("--out", sweep_args.out, "sweep folder (default runs/<sweep name>/)");
+  sweep->add_option("--jobs", sweep_args.jobs, "runs at once on this machine (each with OMP_NUM_THREADS=1)")
+      ->check(CLI::Range(1, 256));
+  sweep->add_option("--shard", sweep_args.shard, "k/n: run only the k-th of n slices (cluster job arrays)");
+  sweep->add_option("--set", sweep_args.overrides, "override a key in every run: section.key=value");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -48,6 +58,7 @@ int main(int argc, char** argv) {
     return run_command(run_args, argc, argv);
   }
   if (*list) return list_command(std::cout);
+  if (*sweep) return sweep_command(sweep_args);
   if (*ops) return run_operators_command(op_args, std::cout, std::cerr);
   std::cout << app.help();
   return 0;
