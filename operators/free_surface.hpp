@@ -11,12 +11,26 @@
 #include "operators/particle_loop.hpp"
 #include "operators/reference_values.hpp"
 
+#include <concepts>
 #include <span>
+#include <string_view>
 #include <type_traits>
 
 namespace mpslab {
 
+// A per-particle free-surface policy: a name, a description and the test at particle i.
+template <class P, int D>
+concept FreeSurfacePolicyFor = requires(const P& policy, std::size_t i,
+                                        std::span<const NeighbourPair<D>> pairs,
+                                        const ParticleCloud<D>& cloud, const ReferenceValues& ref,
+                                        std::span<const double> n) {
+  { P::name } -> std::convertible_to<std::string_view>;
+  { P::description } -> std::convertible_to<std::string_view>;
+  { policy.template at<D>(i, pairs, cloud, ref, n) } -> std::convertible_to<bool>;
+};
+
 template <class Surface, int D>
+requires FreeSurfacePolicyFor<Surface, D>
 void detect_free_surface(const Surface& policy, const ParticleCloud<D>& cloud,
                          const NeighbourList<D>& list, const ReferenceValues& ref,
                          std::type_identity_t<std::span<const double>> n,

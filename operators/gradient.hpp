@@ -8,7 +8,9 @@
 #include "operators/reference_values.hpp"
 
 #include <algorithm>
+#include <concepts>
 #include <span>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -29,7 +31,18 @@ void minimum_neighbour_pressure(const ParticleCloud<D>& cloud, const NeighbourLi
   });
 }
 
+// A gradient policy: a name, a description and the gradient at particle i from its pairs, p and p^.
+template <class P, int D>
+concept GradientPolicyFor = requires(const P& policy, std::size_t i,
+                                     std::span<const NeighbourPair<D>> pairs,
+                                     std::span<const double> p, const ReferenceValues& ref) {
+  { P::name } -> std::convertible_to<std::string_view>;
+  { P::description } -> std::convertible_to<std::string_view>;
+  { policy.template at<D>(i, pairs, p, p, ref) } -> std::convertible_to<Vec<D>>;
+};
+
 template <class Gradient, int D>
+requires GradientPolicyFor<Gradient, D>
 void pressure_gradient(const Gradient& policy, const ParticleCloud<D>& cloud,
                        const NeighbourList<D>& list, const ReferenceValues& ref,
                        std::type_identity_t<std::span<const double>> p,

@@ -12,16 +12,29 @@
 #include "operators/particle_loop.hpp"
 #include "operators/reference_values.hpp"
 
+#include <concepts>
 #include <span>
+#include <string_view>
 #include <type_traits>
 
 namespace mpslab {
+
+// A Laplacian policy: a name, a description and the row coefficient c_i.
+template <class P, int D>
+concept LaplacianPolicyFor = requires(const P& policy, std::size_t i,
+                                      std::span<const NeighbourPair<D>> pairs,
+                                      const ReferenceValues& ref) {
+  { P::name } -> std::convertible_to<std::string_view>;
+  { P::description } -> std::convertible_to<std::string_view>;
+  { policy.template coefficient<D>(i, pairs, ref) } -> std::convertible_to<double>;
+};
 
 struct UnitPairFactor {
   double operator()(std::size_t /*i*/, std::size_t /*j*/) const { return 1.0; }
 };
 
 template <class Laplacian, int D>
+requires LaplacianPolicyFor<Laplacian, D>
 void laplacian_coefficients(const Laplacian& policy, const NeighbourList<D>& list,
                             const ReferenceValues& ref, std::type_identity_t<std::span<double>> c) {
   for_each_particle(list.size(), [&](std::size_t i) {
@@ -32,6 +45,7 @@ void laplacian_coefficients(const Laplacian& policy, const NeighbourList<D>& lis
 // lap phi_i for a scalar field (pressure) or a vector field (velocity, viscosity): Field = double
 // or Vec<D>.
 template <class Laplacian, int D, class Field, class PairFactor>
+requires LaplacianPolicyFor<Laplacian, D>
 void laplacian_of_field(const Laplacian& policy, const NeighbourList<D>& list,
                         const ReferenceValues& ref, std::span<const Field> phi,
                         std::span<Field> lap, const PairFactor& pair_factor) {
@@ -49,6 +63,7 @@ void laplacian_of_field(const Laplacian& policy, const NeighbourList<D>& list,
 }
 
 template <class Laplacian, int D, class PairFactor = UnitPairFactor>
+requires LaplacianPolicyFor<Laplacian, D>
 void laplacian(const Laplacian& policy, const ParticleCloud<D>& /*cloud*/,
                const NeighbourList<D>& list, const ReferenceValues& ref,
                std::type_identity_t<std::span<const double>> phi,
@@ -57,6 +72,7 @@ void laplacian(const Laplacian& policy, const ParticleCloud<D>& /*cloud*/,
 }
 
 template <class Laplacian, int D, class PairFactor = UnitPairFactor>
+requires LaplacianPolicyFor<Laplacian, D>
 void laplacian(const Laplacian& policy, const ParticleCloud<D>& /*cloud*/,
                const NeighbourList<D>& list, const ReferenceValues& ref,
                std::type_identity_t<std::span<const Vec<D>>> u,

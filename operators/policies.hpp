@@ -50,8 +50,10 @@
 #include "operators/policy_registry.hpp"
 #include "operators/reference_values.hpp"
 
+#include <concepts>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -65,6 +67,43 @@ using LaplacianPolicy = std::variant<ClassicLaplacian, InstantaneousLaplacian>;
 using FreeSurfacePolicy = std::variant<NumberDensitySurface, AreaSurface, AreaScaledSurface,
                                        NeighbourCountSurface, AlphaShapeSurface>;
 
+// The concept of each axis, checked here for every alternative of its variant (a new policy that
+// misses a member fails to compile with its name in the message). Free-surface policies are
+// per-particle (FreeSurfacePolicyFor) except alpha_shape, which has its own detect_free_surface
+// overload.
+template <class P>
+concept RadiusPolicyType = requires(double x) {
+  { P::name } -> std::convertible_to<std::string_view>;
+  { P::description } -> std::convertible_to<std::string_view>;
+  { P::radius(x, x, x, x) } -> std::convertible_to<double>;
+};
+template <class P>
+concept WeightScalingPolicyType = requires(double x) {
+  { P::name } -> std::convertible_to<std::string_view>;
+  { P::description } -> std::convertible_to<std::string_view>;
+  { P::template scale<2>(x, x) } -> std::convertible_to<double>;
+  { P::template scale<3>(x, x) } -> std::convertible_to<double>;
+};
+template <class P>
+struct fits_radius : std::bool_constant<RadiusPolicyType<P>> {};
+template <class P>
+struct fits_weight : std::bool_constant<WeightScalingPolicyType<P>> {};
+template <class P>
+struct fits_gradient : std::bool_constant<GradientPolicyFor<P, 2> && GradientPolicyFor<P, 3>> {};
+template <class P>
+struct fits_divergence
+    : std::bool_constant<DivergencePolicyFor<P, 2> && DivergencePolicyFor<P, 3>> {};
+template <class P>
+struct fits_laplacian : std::bool_constant<LaplacianPolicyFor<P, 2> && LaplacianPolicyFor<P, 3>> {};
+template <class P>
+struct fits_free_surface
+    : std::bool_constant<(FreeSurfacePolicyFor<P, 2> && FreeSurfacePolicyFor<P, 3>) ||
+                         std::same_as<P, AlphaShapeSurface>> {};
+template <class Variant, template <class> class Fits>
+constexpr bool every_alternative_fits = false;
+template <class... P, template <class> class Fits>
+constexpr bool every_alternative_fits<std::variant<P...>, Fits> = (Fits<P>::value && ...);
+
 // The same alternatives as type lists, for TEMPLATE_LIST_TEST_CASE and benchmarks.
 template <class Variant>
 struct policy_types;
@@ -74,6 +113,13 @@ struct policy_types<std::variant<P...>> {
 };
 template <class Variant>
 using policy_types_t = typename policy_types<Variant>::type;
+
+static_assert(every_alternative_fits<RadiusPolicy, fits_radius>);
+static_assert(every_alternative_fits<WeightPolicy, fits_weight>);
+static_assert(every_alternative_fits<GradientPolicy, fits_gradient>);
+static_assert(every_alternative_fits<DivergencePolicy, fits_divergence>);
+static_assert(every_alternative_fits<LaplacianPolicy, fits_laplacian>);
+static_assert(every_alternative_fits<FreeSurfacePolicy, fits_free_surface>);
 
 // One choice per axis; the defaults are classic MPS (Koshizuka & Oka 1996) with the textbook radii.
 struct OperatorPolicies {
