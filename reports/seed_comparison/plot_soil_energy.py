@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+# Fed by experiments/seed_comparison/run (the seed comparison of issue 6): reads <runs>/<model>/seed_<k>/timeseries.csv
+# and summary.json and draws soil_energy.png: the soil kinetic energy (translation + rotation) against time, smoothed
+# over 0.1 s (centred, the rule of the settle time), every run of every model (thin) and the ensemble mean (thick),
+# with the 1 % settle times marked; log scale.
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from runs_common import LABELS, MODELS, model_runs, moving_average, summary, timeseries  # noqa: E402
+
+COLORS = {"non_uniform": "#c8641e", "uniform_group": "#1f5fbf", "uniform_group_buoyancy_matched": "#2a9d4a"}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--runs", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    drawn = 0
+    for model in MODELS:
+        curves = []
+        for folder in model_runs(a.runs, model):
+            ts = timeseries(folder)
+            if "t" not in ts or len(ts["t"]) < 2:
+                continue
+            t, e = ts["t"], ts["soil_kinetic_energy"]
+            smooth = moving_average(t, e, 0.1)
+            ok = summary(folder).get("status") == "completed"
+            ax.plot(t, np.maximum(smooth, 1e-12), color=COLORS[model], lw=0.6, alpha=0.45,
+                    ls="-" if ok else ":")
+            curves.append((t, smooth))
+            soil = summary(folder).get("soil", {})
+            if ok and soil.get("settled"):
+                ax.axvline(soil["settle_time_s"], color=COLORS[model], lw=0.5, ls="--", alpha=0.5)
+        if not curves:
+            continue
+        n = min(len(c[0]) for c in curves)
+        mean = np.mean([c[1][:n] for c in curves], axis=0)
+        ax.plot(curves[0][0][:n], np.maximum(mean, 1e-12), color=COLORS[model], lw=1.8,
+                label="%s (N = %d)" % (LABELS[model], len(curves)))
+        drawn += 1
+    if not drawn:
+        print("plot_soil_energy: no runs in %s" % a.runs, file=sys.stderr)
+        return 1
+    ax.set_yscale("log")
+    ax.set_xlabel("t (s), water released at 0")
+    ax.set_ylabel("soil kinetic energy (J per m depth), 0.1 s mean")
+    ax.set_title("Soil kinetic energy (thin: runs, dotted: failed runs, dashed: 1 % settle times)", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out / "soil_energy.png", dpi=150)
+    print("wrote %s" % (out / "soil_energy.png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
