@@ -21,12 +21,35 @@ inline Eigen::VectorXd direct_reference(const SparseMatrix& A, const Eigen::Vect
   return lu.solve(b);
 }
 
-// 2-norm condition number from a dense SVD: affordable for the test sizes (N < ~1500).
+// 2-norm condition number: a dense SVD for N <= 1500; above, power iteration on A^T A for sigma_max
+// and inverse power iteration (LU solves) for sigma_min, 300 steps each. The iterative values
+// approach sigma_max and 1/sigma_min from below, so the estimate is a lower bound of kappa_2 and
+// the check using it is, if anything, stricter.
 inline double condition_number(const SparseMatrix& A) {
-  const Eigen::MatrixXd dense = A;
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(dense);
-  const auto& s = svd.singularValues();
-  return s[0] / s[s.size() - 1];
+  if (A.rows() <= 1500) {
+    const Eigen::MatrixXd dense = A;
+    const Eigen::BDCSVD<Eigen::MatrixXd> svd(dense);
+    const auto& s = svd.singularValues();
+    return s[0] / s[s.size() - 1];
+  }
+  const Eigen::SparseMatrix<double> column_major = A;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(column_major);
+  REQUIRE(lu.info() == Eigen::Success);
+  Eigen::VectorXd v = Eigen::VectorXd::Ones(A.rows()).normalized();
+  double sigma_max = 0.0, inverse_sigma_min = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::VectorXd w = A.transpose() * (A * v);
+    sigma_max = std::sqrt(w.norm());
+    v = w.normalized();
+  }
+  v = Eigen::VectorXd::Ones(A.rows()).normalized();
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::VectorXd y = lu.solve(v);             // A^{-1} v
+    const Eigen::VectorXd w = lu.transpose().solve(y); // A^{-T} A^{-1} v
+    inverse_sigma_min = std::sqrt(w.norm());
+    v = w.normalized();
+  }
+  return sigma_max * inverse_sigma_min;
 }
 
 inline bool solver_must_refuse(const std::string& name, MatrixSymmetry symmetry) {
