@@ -1,12 +1,12 @@
 #!/bin/sh
 # The solver-comparison study, end to end: build the driver, run every solver configuration on the water-column
 # PPE systems of N = 10^3 .. 10^6 into a run folder, fit slopes (GSL), make the report.
-#   sh experiments/solver_comparison/run.sh [BUILD_DIR] [CAP_SECONDS]   (defaults: build, 30)
-# About 15 minutes on this 2-core machine (README.md).
+#   sh experiments/solver_comparison/run.sh [BUILD_DIR] [CAP_SECONDS]   (defaults: build, 40)
+# About 15 minutes on this (shared) 2-core machine (README.md).
 set -e
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$root/build}
-cap=${2:-30}
+cap=${2:-40}
 cmake -S "$root" -B "$build" > /dev/null
 cmake --build "$build" --target solver_comparison -j2
 driver="$build/solver_comparison"

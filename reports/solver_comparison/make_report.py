@@ -100,28 +100,37 @@ def main(run_dir, out_dir):
     lines.append("")
     (out_dir / "table.md").write_text("\n".join(lines))
 
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5.5), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(14, 6), sharey=True)
+    configs = []
+    for config, _ in keys:
+        if config not in configs:
+            configs.append(config)
     for ax, kind in zip(axes, ("classic", "emps")):
-        for i, (config, ranks) in enumerate(keys):
-            pts = sorted((int(r["n"]), float(r["total_s"])) for r in rows
-                         if r["kind"] == kind and r["config"] == config and int(r["ranks"]) == ranks
-                         and r["status"] == "ok")
+        for config, ranks in keys:
+            index = configs.index(config)  # distinct hues first (even entries of tab20), then their light pairs
+            color = plt.cm.tab20((2 * index) % 20 + (2 * index) // 20)
+            mine = [r for r in rows if r["kind"] == kind and r["config"] == config and int(r["ranks"]) == ranks]
+            pts = sorted((int(r["n"]), float(r["total_s"])) for r in mine if r["status"] == "ok")
+            over = [decade(r["n"]) for r in mine if r["status"] == "timeout"]
+            if over:  # a case stopped by the cap: an x at the cap
+                ax.scatter(over, [float(mine[0]["cap_s"])] * len(over), marker="x", color=color, s=40)
             if not pts:
                 continue
             fit = fits.get((config, kind, ranks))
-            label = f"{config}" + (f" x{ranks}" if ranks > 1 else "")
+            label = f"{config}" + (f" x{ranks} ranks" if ranks > 1 else "")
             if fit:
                 label += f" (slope {float(fit['slope_total']):.2f})"
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker="o", markersize=4,
-                      linestyle="--" if ranks > 1 else "-", color=plt.cm.tab20(i % 20), label=label)
-        caps = {float(r["cap_s"]) for r in rows}
-        for c in caps:
+                      linestyle="--" if ranks > 1 else "-", color=color, label=label)
+        for c in {float(r["cap_s"]) for r in rows}:
             ax.axhline(c, color="grey", linewidth=0.8, linestyle=":")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
         ax.set_title("classic PPE (symmetric)" if kind == "classic" else "EMPS-like PPE (non-symmetric)")
         ax.set_xlabel("N (unknowns)")
         ax.grid(True, which="both", linewidth=0.3)
-        ax.legend(fontsize=7, loc="upper left")
-    axes[0].set_ylabel("set-up + solve wall time [s]  (dotted: per-case cap)")
+        ax.legend(fontsize=7, loc="lower right")
+    axes[0].set_ylabel("set-up + solve wall time [s]  (dotted: per-case cap, x: stopped by it)")
     fig.tight_layout()
     fig.savefig(out_dir / "time_vs_n.png", dpi=130)
 
