@@ -115,7 +115,7 @@ def main():
         model_rows.append(row)
 
     with open(out / "summary.csv", "w", newline="") as f:
-        w = csv.writer(f)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(COLUMNS)
         for r in model_rows:
             w.writerow([r[c] if isinstance(r[c], (str, int)) else ("%.6g" % r[c]) for c in COLUMNS])
@@ -124,7 +124,7 @@ def main():
                 "settled", "settle_time_5pct_s", "soil_centroid_travel_m", "max_relative_overlap", "escaped",
                 "reason"]
     with open(out / "runs.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=run_cols, extrasaction="ignore")
+        w = csv.DictWriter(f, fieldnames=run_cols, extrasaction="ignore", lineterminator="\n")
         w.writeheader()
         w.writerows(all_runs)
 

@@ -16,7 +16,8 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from runs_common import LABELS, MODELS, model_runs, moving_average, summary, timeseries  # noqa: E402
 
-COLORS = {"non_uniform": "#c8641e", "uniform_group": "#1f5fbf", "uniform_group_buoyancy_matched": "#2a9d4a"}
+COLORS = {"non_uniform": "#c8641e", "uniform_group": "#1f5fbf", "uniform_group_buoyancy_matched": "#2a9d4a",
+          "size_ratio_10": "#8e44ad", "size_ratio_20": "#7f6000"}
 
 
 def main():
