@@ -152,13 +152,15 @@ def main():
     add("us per particle-step", lambda r: g(r["us_per_particle_step"]))
     add("PPE iterations (mean)", lambda r: g(r["ppe_iterations_mean"]))
     add("soil peak kinetic energy (J/m, smoothed 0.1 s)", lambda r: pm(r, "soil_peak_kinetic_energy", "_peak_std"))
-    add("settle time 1 % (s)", lambda r: pm(r, "settle_time_s", "settle_time_s_std"))
+    nf = lambda r, f: "n/a: no run completed" if not r["_completed"] else f(r)  # noqa: E731
+    add("settle time 1 % (s)", lambda r: nf(r, lambda r: pm(r, "settle_time_s", "settle_time_s_std")))
     add("settled by the end (runs)", lambda r: "%d of %d" % (r["_settled"], r["ensemble"]))
-    add("settle time 5 % (s)", lambda r: pm(r, "settle_time_5pct_s", "_settle5_std"))
+    add("settle time 5 % (s)", lambda r: nf(r, lambda r: pm(r, "settle_time_5pct_s", "_settle5_std")))
     add("soil centroid travel (m)", lambda r: pm(r, "soil_centroid_travel_m", "_travel_std"))
     lines += ["", "Mean ± sample standard deviation over the ensemble. Settle time: first time after which the soil "
               "kinetic energy (translation + rotation), smoothed over 0.1 s, stays below 1 % (5 %) of its peak; soil "
-              "that has not settled by the end reports the end time. Energies and masses are per metre depth (2D).",
+              "that has not settled by the end reports the end time (summary.csv keeps, for runs that failed, the failure time "
+              "the run reported). Energies and masses are per metre depth (2D).",
               ""]
     failed = [r for r in all_runs if r["status"] != "completed"]
     if notes or failed:

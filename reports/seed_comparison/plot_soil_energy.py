@@ -2,7 +2,8 @@
 # Fed by experiments/seed_comparison/run (the seed comparison of issue 6): reads <runs>/<model>/seed_<k>/timeseries.csv
 # and summary.json and draws soil_energy.png: the soil kinetic energy (translation + rotation) against time, smoothed
 # over 0.1 s (centred, the rule of the settle time), every run of every model (thin) and the ensemble mean (thick),
-# with the 1 % settle times marked; log scale.
+# with the 1 % settle times marked; log scale. A lower panel shows the raw (unsmoothed) energy at the output interval,
+# so that a run that failed early is not read through the smoothing window.
 import argparse
 import sys
 from pathlib import Path
@@ -25,7 +26,7 @@ def main():
     ap.add_argument("--runs", required=True)
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, (ax, raw) = plt.subplots(2, 1, figsize=(8, 7), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
     drawn = 0
     for model in MODELS:
         curves = []
@@ -38,6 +39,7 @@ def main():
             ok = summary(folder).get("status") == "completed"
             ax.plot(t, np.maximum(smooth, 1e-12), color=COLORS[model], lw=0.6, alpha=0.45,
                     ls="-" if ok else ":")
+            raw.plot(t, np.maximum(e, 1e-12), color=COLORS[model], lw=0.7, alpha=0.7, ls="-" if ok else ":")
             curves.append((t, smooth))
             soil = summary(folder).get("soil", {})
             if ok and soil.get("settled"):
@@ -53,7 +55,10 @@ def main():
         print("plot_soil_energy: no runs in %s" % a.runs, file=sys.stderr)
         return 1
     ax.set_yscale("log")
-    ax.set_xlabel("t (s), water released at 0")
+    raw.set_yscale("log")
+    raw.set_xlabel("t (s), water released at 0")
+    raw.set_ylabel("raw soil kinetic energy (J/m)")
+    raw.grid(alpha=0.3, which="both")
     ax.set_ylabel("soil kinetic energy (J per m depth), 0.1 s mean")
     ax.set_title("Soil kinetic energy (thin: runs, dotted: failed runs, dashed: 1 % settle times)", fontsize=9)
     ax.grid(alpha=0.3, which="both")
