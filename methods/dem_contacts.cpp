@@ -193,3 +193,21 @@ ContactStatistics SpringDashpotContacts::evaluate(const SoilMembers& soil,
 }
 
 } // namespace mpslab
+
+namespace mpslab {
+
+void SpringDashpotContacts::save(StateWriter& out) const {
+  out.put(contacts_);
+  out.put(neighbour_pairs_);
+  out.put(reference_position_);
+  out.put(skin_);
+}
+
+void SpringDashpotContacts::load(StateReader& in) {
+  in.get(contacts_);
+  in.get(neighbour_pairs_);
+  in.get(reference_position_);
+  in.get(skin_);
+}
+
+} // namespace mpslab

@@ -18,6 +18,7 @@
 #pragma once
 
 #include "methods/dem_parameters.hpp"
+#include "methods/state_archive.hpp"
 #include "methods/dem_soil_members.hpp"
 #include "methods/rigid_groups.hpp"
 
@@ -60,6 +61,9 @@ public:
                              std::vector<BodyLoad>& contact_load);
 
   const std::vector<DemContact>& contacts() const { return contacts_; }
+  // Contact history and the Verlet list, for checkpoints (state_archive.hpp).
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
   double soil_soil_damping_ratio() const { return zeta_soil_; }
   double soil_wall_damping_ratio() const { return zeta_wall_; }
 

@@ -53,6 +53,16 @@ void MpsStep::remove_particles(const std::vector<char>& removed) {
   keep(ref_.V0_scaled);
 }
 
+void MpsStep::save(StateWriter& out) const {
+  out.put(ref_.l0);
+  for (const auto* v : {&ref_.n0, &ref_.n0_lap, &ref_.lambda0, &ref_.N0, &ref_.V0, &ref_.V0_scaled}) out.put(*v);
+}
+
+void MpsStep::load(StateReader& in) {
+  in.get(ref_.l0);
+  for (auto* v : {&ref_.n0, &ref_.n0_lap, &ref_.lambda0, &ref_.N0, &ref_.V0, &ref_.V0_scaled}) in.get(*v);
+}
+
 StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, double time) {
   StepReport report;
   const std::size_t n = cloud.size();

@@ -12,6 +12,7 @@
 
 #include "linear_solvers/linear_solver.hpp"
 #include "methods/ppe_system.hpp"
+#include "methods/state_archive.hpp"
 #include "methods/step_policies.hpp"
 #include "operators/policies.hpp"
 
@@ -82,6 +83,10 @@ public:
   const MpsSettings& settings() const { return settings_; }
   MatrixSymmetry symmetry() const { return symmetry_; }
   std::string solver_description() const { return solver_->describe(); }
+
+  // The state that outlives a step (the reference values), for checkpoints.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
   // Reference values follow the particles: call after particles were removed (escaped).
   void remove_particles(const std::vector<char>& removed);

@@ -76,6 +76,9 @@ public:
 
   const std::vector<RigidBody>& bodies() const { return bodies_; }
   std::vector<SoilBodyRecord> body_records() const;
+  // The whole integrator state (bodies, members, contact history, loads, counters), for checkpoints.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
   const SpringDashpotContacts& contacts() const { return contacts_; }
 
 private:

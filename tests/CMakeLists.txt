@@ -32,3 +32,5 @@ add_test(NAME "cli: sweeps (run, resume, shards, bad input)" COMMAND bash ${CMAK
 add_test(NAME "experiments: seed comparison report pipeline"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_seed_comparison_report.sh $<TARGET_FILE:mpslab>
                  ${PROJECT_SOURCE_DIR})
+add_test(NAME "cli: checkpoint and resume are bit-identical" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoint.sh
+         $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})

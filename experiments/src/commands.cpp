@@ -19,7 +19,10 @@ namespace mpslab {
 int run_command(const RunArguments& args, int& argc, char**& argv) {
   RunConfig config;
   try {
-    config = load_config(args.config, args.overrides);
+    if (!args.resume.empty() && (!args.config.empty() || !args.overrides.empty()))
+      throw ConfigError("--resume DIR takes the config from DIR/resolved.toml: give no config and no --set");
+    if (args.resume.empty() && args.config.empty()) throw ConfigError("expected a config file (or --resume DIR)");
+    config = load_config(args.resume.empty() ? args.config : args.resume + "/resolved.toml", args.overrides);
     bool after_option = false;
     for (const auto& extra : args.extras) {
       const bool option = extra.size() > 1 && extra[0] == '-' && !std::isdigit(static_cast<unsigned char>(extra[1]));
@@ -37,13 +40,17 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
   std::unique_ptr<PetscSession> petsc;
   if (config.solver.name.rfind("petsc", 0) == 0 || std::getenv("OMPI_COMM_WORLD_SIZE"))
     petsc = std::make_unique<PetscSession>(argc, argv);
-  std::string folder = args.out.empty() ? default_run_folder(config) : args.out;
+  std::string folder = !args.resume.empty() ? args.resume : args.out.empty() ? default_run_folder(config) : args.out;
   const bool writer = mpi_rank() == 0;
   if (!writer) // other ranks compute the same run for the distributed solve; only rank 0 writes
     folder = (std::filesystem::temp_directory_path() / fmt::format("mpslab-rank{}-{}", mpi_rank(), getpid())).string();
   try {
-    const RunOutcome outcome = run_simulation(config, folder);
+    const RunOutcome outcome = run_simulation(config, folder, !args.resume.empty());
     if (!writer) std::filesystem::remove_all(folder);
+    if (outcome.exit_code == 130) {
+      std::cerr << outcome.message << "\n";
+      return 130;
+    }
     if (outcome.exit_code != 0) {
       std::cerr << "error: run failed: " << outcome.message << "\n  last good state and summary in " << folder << "\n";
       return outcome.exit_code;

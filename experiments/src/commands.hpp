@@ -13,6 +13,7 @@ struct RunArguments {
   std::string out;
   std::vector<std::string> overrides;
   std::vector<std::string> extras; // PETSc options
+  std::string resume;              // a run folder with checkpoint.bin
 };
 
 struct SweepArguments {

@@ -183,6 +183,12 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
     if (!origins.lines.count(required) && !origins.overridden.count(required))
       throw ConfigError(fmt::format("{}: missing required key '{}'", source_name, required));
 
+  // Paths relative to the config file become absolute, so resolved.toml works from its run folder.
+  for (std::string* path : {&config.particles.file, &config.output.front_reference})
+    if (!path->empty() && std::filesystem::path(*path).is_relative())
+      *path = std::filesystem::absolute(std::filesystem::path(source_name).parent_path() / *path)
+                  .lexically_normal()
+                  .string();
   validate_config(config, [&](const std::string& key, const std::string& message) {
     origins.fail(key, message);
   });

@@ -137,6 +137,8 @@ void visit_fields(OutputConfig& s, Visitor&& v) {
   v("progress", s.progress, any());
   v("front_reference", s.front_reference, any());
   v("hydrostatic_window", s.hydrostatic_window, positive(1e6));
+  v("checkpoint_steps", s.checkpoint_steps, non_negative(1e9));
+  v("checkpoint_seconds", s.checkpoint_seconds, non_negative(1e9));
 }
 
 template <class Visitor>

@@ -1,5 +1,6 @@
 // The mpslab command line (CLI11 lives in this one translation unit).
 //   mpslab run CONFIG.toml [--out DIR] [--set section.key=value ...]   one simulation
+//   mpslab run --resume DIR                                          continue from DIR/checkpoint.bin
 //   mpslab list                                                      every policy per axis and every solver
 //   mpslab operators CLOUD.csv --policy axis=name ... --out VALUES.csv   operators on a hand-made cloud
 //   mpslab sweep SWEEP.toml [--out DIR] [--jobs N] [--shard k/n]     an ablation sweep
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
 
   RunArguments run_args;
   CLI::App* run = app.add_subcommand("run", "run one simulation from a TOML config");
-  run->add_option("config", run_args.config, "experiment config (TOML)")->required();
+  run->add_option("config", run_args.config, "experiment config (TOML)");
+  run->add_option("--resume", run_args.resume, "continue the run in DIR from its checkpoint.bin");
   run->add_option("--out", run_args.out, "run folder (default runs/<config name>-<UTC timestamp>/)");
   run->add_option("--set", run_args.overrides, "override a config key: section.key=value (repeatable)");
   run->allow_extras(); // PETSc options such as -ppe_ksp_type gmres pass through

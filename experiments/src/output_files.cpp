@@ -84,9 +84,21 @@ void SnapshotWriter::write(const ParticleCloud<2>& c, double time, const std::ve
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const std::string& path, std::vector<std::string> columns)
-    : out_(path), columns_(std::move(columns)) {
+    : path_(path), out_(path), columns_(std::move(columns)) {
   if (!out_) throw std::runtime_error(fmt::format("{}: cannot write", path));
   out_ << fmt::format("{}\n", fmt::join(columns_, ","));
+}
+
+TimeSeriesWriter::TimeSeriesWriter(const std::string& path, std::vector<std::string> columns, std::uintmax_t bytes)
+    : path_(path), columns_(std::move(columns)) {
+  std::filesystem::resize_file(path, bytes);
+  out_.open(path, std::ios::app);
+  if (!out_) throw std::runtime_error(fmt::format("{}: cannot append", path));
+}
+
+std::uintmax_t TimeSeriesWriter::bytes_written() {
+  out_.flush();
+  return std::filesystem::file_size(path_);
 }
 
 void TimeSeriesWriter::write(const std::vector<double>& values) {

@@ -4,6 +4,7 @@
 
 #include "operators/particle_cloud.hpp"
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -24,6 +25,8 @@ public:
   SnapshotWriter(std::string folder, std::string stem) : folder_(std::move(folder)), stem_(std::move(stem)) {}
   void write(const ParticleCloud<2>& cloud, double time, const std::vector<ScalarField>& extra = {});
   std::size_t count() const { return entries_.size(); }
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
+  void restore(std::vector<std::pair<double, std::string>> entries) { entries_ = std::move(entries); }
 
 private:
   std::string folder_, stem_;
@@ -34,11 +37,15 @@ private:
 class TimeSeriesWriter {
 public:
   TimeSeriesWriter(const std::string& path, std::vector<std::string> columns);
+  // Resumes a file: keeps its first `bytes` bytes (what a checkpoint had written) and appends.
+  TimeSeriesWriter(const std::string& path, std::vector<std::string> columns, std::uintmax_t bytes);
+  std::uintmax_t bytes_written();
   void write(const std::vector<double>& values);
   void flush() { out_.flush(); }
   const std::vector<std::string>& columns() const { return columns_; }
 
 private:
+  std::string path_;
   std::ofstream out_;
   std::vector<std::string> columns_;
 };

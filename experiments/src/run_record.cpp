@@ -181,6 +181,24 @@ void RunRecord::soil_metrics(const SoilCoupling& soil) {
   j["dem_substeps"] = soil.integrator()->substeps();
 }
 
+void RunRecord::save(StateWriter& out) const {
+  out.put(summary_.dump());
+  out.put(rows_);
+  for (long x : {iterations_, max_iterations_, not_converged_, rebuilds_, steps_}) out.put(x);
+  for (double x : {initial_top_, max_residual_, unknowns_, dt_min_, dt_max_}) out.put(x);
+  out.put(warnings_);
+}
+
+void RunRecord::load(StateReader& in) {
+  std::string summary;
+  in.get(summary);
+  summary_ = nlohmann::json::parse(summary);
+  in.get(rows_);
+  for (long* x : {&iterations_, &max_iterations_, &not_converged_, &rebuilds_, &steps_}) in.get(*x);
+  for (double* x : {&initial_top_, &max_residual_, &unknowns_, &dt_min_, &dt_max_}) in.get(*x);
+  in.get(warnings_);
+}
+
 void RunRecord::write_summary(const std::string& path, const std::string& status, const std::string& reason) {
   summary_["status"] = status;
   if (!reason.empty()) summary_["reason"] = reason;

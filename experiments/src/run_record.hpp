@@ -5,6 +5,7 @@
 
 #include "experiments/src/config.hpp"
 #include "methods/mps_step.hpp"
+#include "methods/state_archive.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,8 @@ public:
   void finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil, const RunTotals& totals);
   void write_summary(const std::string& path, const std::string& status, const std::string& reason);
   const nlohmann::json& summary() const { return summary_; }
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
 private:
   void validation(const ParticleCloud<2>& cloud, const MpsStep& step, const RunTotals& totals);

@@ -1,6 +1,7 @@
 #include "experiments/src/runner.hpp"
 
 #include "experiments/src/build_info.hpp"
+#include "experiments/src/checkpoint.hpp"
 #include "experiments/src/metrics.hpp"
 #include "experiments/src/output_files.hpp"
 #include "experiments/src/progress.hpp"
@@ -14,6 +15,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
+#include <optional>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -43,6 +46,20 @@ void make_folder(const std::string& folder) {
 
 } // namespace
 
+volatile std::sig_atomic_t stop_requested = 0;
+extern "C" void request_stop(int) { stop_requested = 1; }
+
+// What the step loop carries from one step to the next (all of it goes into a checkpoint).
+struct LoopState {
+  double t = 0.0;
+  long steps = 0;
+  long next_row = 0;
+  std::size_t next_snapshot = 0;
+  std::size_t escaped = 0;
+  double particle_steps = 0.0;
+  double initial_area = 0.0;
+};
+
 std::string default_run_folder(const RunConfig& config) {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
@@ -50,9 +67,19 @@ std::string default_run_folder(const RunConfig& config) {
   return fmt::format("runs/{}-{}", config.name, stamp);
 }
 
-RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
-  make_folder(folder);
-  write_file_atomically(folder + "/resolved.toml", to_toml(config));
+RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bool resume) {
+  if (resume && !std::filesystem::is_regular_file(folder + "/checkpoint.bin"))
+    throw std::invalid_argument(fmt::format("{}: no checkpoint.bin to resume from", folder));
+  if (!resume) {
+    make_folder(folder);
+    std::filesystem::remove(folder + "/checkpoint.bin");
+    write_file_atomically(folder + "/resolved.toml", to_toml(config));
+  } else {
+    std::filesystem::remove(folder + "/summary.json");
+  }
+  stop_requested = 0;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   const auto start = Clock::now();
   const double l0 = config.particles.l0;
 
@@ -60,7 +87,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
   RunRecord record(config, cloud);
   const double wall_thickness = wall_layer_count(config.geometry, config.policies.re_lap) * l0;
   const MpsSettings settings = mps_settings(config, wall_thickness);
-  SoilCoupling soil(config, cloud, record, folder); // validates the soil and settles the dry pile
+  SoilCoupling soil(config, cloud, record, folder, resume); // validates the soil and settles the dry pile
   MpsStep step(settings, cloud);
   record.describe_solver(step);
 
@@ -68,7 +95,14 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
                                    "ppe_iterations", "ppe_residual", "ppe_unknowns", "surface_particles",
                                    "fluid_particles", "escaped"};
   for (const auto& p : config.probes) columns.push_back("p_" + p.name);
-  TimeSeriesWriter series(folder + "/timeseries.csv", columns);
+  std::optional<StateReader> checkpoint;
+  std::uintmax_t series_bytes = 0;
+  if (resume) {
+    checkpoint.emplace(read_checkpoint(folder + "/checkpoint.bin", config));
+    checkpoint->get(series_bytes);
+  }
+  TimeSeriesWriter series = resume ? TimeSeriesWriter(folder + "/timeseries.csv", columns, series_bytes)
+                                   : TimeSeriesWriter(folder + "/timeseries.csv", columns);
   SnapshotWriter snapshots(folder, "snapshot");
   std::vector<double> snapshot_times = config.output.snapshot_times;
   if (config.output.snapshot_interval > 0)
@@ -77,13 +111,11 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
   snapshot_times.erase(std::unique(snapshot_times.begin(), snapshot_times.end(),
                                    [](double a, double b) { return std::abs(a - b) < 1e-12; }),
                        snapshot_times.end());
-  std::size_t next_snapshot = 0;
   const double interval = config.output.timeseries_interval;
-  long next_row = 0;
+  LoopState loop;
   StepReport last;
-  std::size_t escaped = 0;
   double output_seconds = 0.0;
-  const double initial_area = alpha_shape_area(fluid_positions(cloud), config.policies.alpha_radius * l0);
+  loop.initial_area = alpha_shape_area(fluid_positions(cloud), config.policies.alpha_radius * l0);
 
   auto write_row = [&](double t, double dt) {
     std::vector<double> row{t,
@@ -96,7 +128,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
                             static_cast<double>(last.unknowns),
                             static_cast<double>(last.surface),
                             static_cast<double>(cloud.count(ParticleKind::fluid)),
-                            static_cast<double>(escaped)};
+                            static_cast<double>(loop.escaped)};
     for (const auto& p : config.probes)
       row.push_back(probe_pressure(cloud, Vec<2>(p.x, p.y), config.policies.re_n * l0, l0));
     series.write(row);
@@ -105,37 +137,80 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
   };
   auto due_snapshots = [&](double t) {
     const auto t0 = Clock::now();
-    while (next_snapshot < snapshot_times.size() && snapshot_times[next_snapshot] <= t + 1e-9) {
+    while (loop.next_snapshot < snapshot_times.size() && snapshot_times[loop.next_snapshot] <= t + 1e-9) {
       std::vector<double> surface(cloud.size(), NAN); // NaN before the first free-surface test
       if (step.surface().size() == cloud.size()) surface.assign(step.surface().begin(), step.surface().end());
       snapshots.write(cloud, t, {{"free_surface", surface}});
-      ++next_snapshot;
+      ++loop.next_snapshot;
     }
     output_seconds += seconds_since(t0);
   };
 
-  double t = 0.0;
-  long steps = 0;
-  double particle_steps = 0.0;
+  double& t = loop.t;
+  long& steps = loop.steps;
   TimeStepSettings ts{config.time.adaptive, config.time.courant, config.time.dt_max, config.time.dt};
   Progress progress(config.output.progress, config.time.end);
-  write_row(0.0, 0.0);
-  ++next_row;
-  due_snapshots(0.0);
+  auto save_checkpoint = [&] {
+    StateWriter out;
+    out.put(series.bytes_written());
+    out.put(loop.t);
+    out.put(loop.steps);
+    out.put(loop.next_row);
+    out.put(loop.next_snapshot);
+    out.put(loop.escaped);
+    out.put(loop.particle_steps);
+    out.put(loop.initial_area);
+    out.put(last.solve.iterations);
+    out.put(last.solve.relative_residual);
+    out.put(last.unknowns);
+    out.put(last.surface);
+    save_cloud(out, cloud);
+    step.save(out);
+    record.save(out);
+    soil.save(out);
+    out.put(snapshots.entries());
+    write_checkpoint(folder + "/checkpoint.bin", config, out);
+  };
+  if (checkpoint) {
+    StateReader& in = *checkpoint;
+    in.get(loop.t);
+    in.get(loop.steps);
+    in.get(loop.next_row);
+    in.get(loop.next_snapshot);
+    in.get(loop.escaped);
+    in.get(loop.particle_steps);
+    in.get(loop.initial_area);
+    in.get(last.solve.iterations);
+    in.get(last.solve.relative_residual);
+    in.get(last.unknowns);
+    in.get(last.surface);
+    load_cloud(in, cloud);
+    step.load(in);
+    record.load(in);
+    soil.load(in, folder);
+    std::vector<std::pair<double, std::string>> entries;
+    in.get(entries);
+    snapshots.restore(entries);
+  } else {
+    write_row(0.0, 0.0);
+    ++loop.next_row;
+    due_snapshots(0.0);
+  }
+  auto last_checkpoint = Clock::now();
   const auto loop_start = Clock::now();
   ParticleCloud<2> last_good = cloud;
   RunOutcome outcome{0, folder, ""};
   try {
     while (t < config.time.end - 1e-12 && (config.time.max_steps == 0 || steps < config.time.max_steps)) {
       double dt = next_time_step<2>(ts, cloud.velocity, l0);
-      double target = std::min(config.time.end, next_row * interval);
-      if (next_snapshot < snapshot_times.size()) target = std::min(target, snapshot_times[next_snapshot]);
+      double target = std::min(config.time.end, loop.next_row * interval);
+      if (loop.next_snapshot < snapshot_times.size()) target = std::min(target, snapshot_times[loop.next_snapshot]);
       if (target - t > 1e-12) dt = std::min(dt, target - t);
       last_good = cloud;
-      particle_steps += static_cast<double>(cloud.size());
+      loop.particle_steps += static_cast<double>(cloud.size());
       last = step.advance(cloud, dt, steps, t);
       soil.advance(cloud, step, dt);
-      escaped += last.escaped;
+      loop.escaped += last.escaped;
       record.add_step(last, dt);
       t += dt;
       ++steps;
@@ -143,13 +218,27 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
         record.warn(fmt::format("step {} t = {:.6g} s: PPE not converged (residual {:.3g})", steps, t,
                                 last.solve.relative_residual));
       const auto t0 = Clock::now();
-      if (t >= next_row * interval - 1e-9) {
+      if (t >= loop.next_row * interval - 1e-9) {
         write_row(t, dt);
-        while (next_row * interval <= t + 1e-9) ++next_row;
+        while (loop.next_row * interval <= t + 1e-9) ++loop.next_row;
       }
       output_seconds += seconds_since(t0);
       due_snapshots(t);
       progress.update(t, steps);
+      const bool by_steps = config.output.checkpoint_steps > 0 && steps % config.output.checkpoint_steps == 0;
+      const bool by_time =
+          config.output.checkpoint_seconds > 0 && seconds_since(last_checkpoint) >= config.output.checkpoint_seconds;
+      if (by_steps || by_time || stop_requested) {
+        save_checkpoint();
+        last_checkpoint = Clock::now();
+      }
+      if (stop_requested) {
+        progress.finish();
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+        return {130, folder, fmt::format("interrupted at t = {:.6g} s, step {}: checkpoint written, resume with "
+                                         "mpslab run --resume {}", t, steps, folder)};
+      }
     }
   } catch (const std::exception& fault) {
     outcome = {3, folder, fault.what()};
@@ -158,11 +247,13 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder) {
   progress.finish();
   const double loop_seconds = seconds_since(loop_start) - output_seconds;
   series.flush();
-  if (outcome.exit_code == 0 && (snapshot_times.empty() || next_snapshot < snapshot_times.size()))
+  if (outcome.exit_code == 0 && (snapshot_times.empty() || loop.next_snapshot < snapshot_times.size()))
     due_snapshots(t);
 
-  record.finish(cloud, step, soil, {t, steps, escaped, seconds_since(start), loop_seconds, output_seconds,
-                                    particle_steps, initial_area});
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  record.finish(cloud, step, soil, {t, steps, loop.escaped, seconds_since(start), loop_seconds, output_seconds,
+                                    loop.particle_steps, loop.initial_area});
   record.write_summary(folder + "/summary.json", outcome.exit_code == 0 ? "completed" : "failed", outcome.message);
   return outcome;
 }

@@ -23,6 +23,9 @@ std::string default_run_folder(const RunConfig& config);
 
 // Creates the folder (ConfigError-like std::invalid_argument if it cannot: exit code 2 for the caller), runs, and
 // writes every output. Faults during the run give exit code 3 and "status": "failed" with the reason.
-RunOutcome run_simulation(const RunConfig& config, const std::string& folder);
+// resume = true continues from <folder>/checkpoint.bin (written every output.checkpoint_steps steps or
+// checkpoint_seconds of wall time, and on SIGINT/SIGTERM, which then end the run with exit code 130); the resumed
+// run's timeseries.csv and final state are bit-identical to an uninterrupted run with the same thread count.
+RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bool resume = false);
 
 } // namespace mpslab

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 
 namespace mpslab {
 
@@ -23,9 +24,11 @@ DemParameters dem_parameters(const DemConfig& c) {
   return p;
 }
 
-SoilCoupling::SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, RunRecord&, const std::string& folder) {
+SoilCoupling::SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, RunRecord&, const std::string& folder,
+                           bool resume) {
   if (cloud.count(ParticleKind::soil) == 0) return;
   integrator_ = std::make_unique<SoilIntegrator>(cloud, dem_parameters(config.dem), config.geometry.tank_width);
+  if (resume) return;
   if (config.soil.settle_time > 0) {
     integrator_->set_time(-config.soil.settle_time);
     integrator_->settle(cloud, Vec<2>(0.0, -config.gravity), config.soil.settle_time);
@@ -33,9 +36,30 @@ SoilCoupling::SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, Run
   integrator_->set_time(0.0);
   integrator_->reset_max_overlap();
   initial_centroid_ = centroid();
-  csv_.open(folder + "/soil.csv");
+  csv_path_ = folder + "/soil.csv";
+  csv_.open(csv_path_);
   if (!csv_) throw std::invalid_argument(folder + "/soil.csv: cannot write");
   csv_ << "t,id,group,x,y,angle,u,v,omega,hydro_fx,hydro_fy,hydro_torque,contact_fx,contact_fy,contact_torque\n";
+}
+
+void SoilCoupling::save(StateWriter& out) {
+  if (!integrator_) return;
+  csv_.flush();
+  integrator_->save(out);
+  out.put(initial_centroid_);
+  out.put(static_cast<std::uintmax_t>(std::filesystem::file_size(csv_path_)));
+}
+
+void SoilCoupling::load(StateReader& in, const std::string& folder) {
+  if (!integrator_) return;
+  integrator_->load(in);
+  in.get(initial_centroid_);
+  std::uintmax_t bytes = 0;
+  in.get(bytes);
+  csv_path_ = folder + "/soil.csv";
+  std::filesystem::resize_file(csv_path_, bytes);
+  csv_.open(csv_path_, std::ios::app);
+  if (!csv_) throw std::invalid_argument(csv_path_ + ": cannot append");
 }
 
 void SoilCoupling::advance(ParticleCloud<2>& cloud, const MpsStep& step, double dt) {

@@ -20,7 +20,11 @@ DemParameters dem_parameters(const DemConfig& config);
 class SoilCoupling {
 public:
   // No soil particles: inactive. Otherwise validates (std::invalid_argument), settles, opens soil.csv in folder.
-  SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, RunRecord& record, const std::string& folder);
+  // resume: a checkpoint will be loaded, so neither settle nor start soil.csv afresh.
+  SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, RunRecord& record, const std::string& folder,
+               bool resume = false);
+  void save(StateWriter& out);
+  void load(StateReader& in, const std::string& folder);
 
   bool active() const { return integrator_ != nullptr; }
   void advance(ParticleCloud<2>& cloud, const MpsStep& step, double dt);
@@ -34,6 +38,7 @@ public:
 private:
   std::unique_ptr<SoilIntegrator> integrator_;
   std::ofstream csv_;
+  std::string csv_path_;
   double dem_seconds_ = 0.0;
   Vec<2> initial_centroid_ = Vec<2>::Zero();
   Vec<2> centroid() const;

@@ -1,0 +1,91 @@
+// A binary archive of simulation state for checkpoints (design.md "Reliability design": a run resumes from a
+// checkpoint bit for bit). Values are copied byte for byte, so a checkpoint is read back only by the same build
+// on the same kind of machine; the file starts with a magic word and a format version.
+#pragma once
+
+#include "operators/vec.hpp"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace mpslab {
+
+class StateWriter {
+public:
+  template <class T>
+    requires std::is_trivially_copyable_v<T>
+  void put(const T& value) {
+    const auto* bytes = reinterpret_cast<const char*>(&value);
+    buffer_.append(bytes, sizeof(T));
+  }
+  template <int D>
+  void put(const Vec<D>& v) {
+    for (int k = 0; k < D; ++k) put(v[k]);
+  }
+  template <class A, class B>
+  void put(const std::pair<A, B>& p) {
+    put(p.first);
+    put(p.second);
+  }
+  void put(const std::string& s) {
+    put(s.size());
+    buffer_ += s;
+  }
+  template <class T>
+  void put(const std::vector<T>& v) {
+    put(v.size());
+    for (const auto& x : v) put(x);
+  }
+  const std::string& bytes() const { return buffer_; }
+
+private:
+  std::string buffer_;
+};
+
+class StateReader {
+public:
+  explicit StateReader(std::string bytes) : bytes_(std::move(bytes)) {}
+
+  template <class T>
+    requires std::is_trivially_copyable_v<T>
+  void get(T& value) {
+    if (at_ + sizeof(T) > bytes_.size()) throw std::runtime_error("checkpoint is truncated");
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+  }
+  template <int D>
+  void get(Vec<D>& v) {
+    for (int k = 0; k < D; ++k) get(v[k]);
+  }
+  template <class A, class B>
+  void get(std::pair<A, B>& p) {
+    get(p.first);
+    get(p.second);
+  }
+  void get(std::string& s) {
+    std::size_t n = 0;
+    get(n);
+    if (at_ + n > bytes_.size()) throw std::runtime_error("checkpoint is truncated");
+    s.assign(bytes_.data() + at_, n);
+    at_ += n;
+  }
+  template <class T>
+  void get(std::vector<T>& v) {
+    std::size_t n = 0;
+    get(n);
+    if (n > bytes_.size()) throw std::runtime_error("checkpoint is corrupt (vector length)");
+    v.resize(n);
+    for (auto& x : v) get(x);
+  }
+  bool done() const { return at_ == bytes_.size(); }
+
+private:
+  std::string bytes_;
+  std::size_t at_ = 0;
+};
+
+} // namespace mpslab
