@@ -90,7 +90,7 @@ TEST_CASE("a syntax error names the line", "[config]") {
   CHECK_THAT(error_of(minimal + "[fluid\n"), Catch::Contains("syntax"));
 }
 
-TEST_CASE("--set overrides any key, bare words are strings", "[config]") {
+TEST_CASE("command-line overrides set any key, bare words are strings", "[config]") {
   const RunConfig c = parse_config(minimal, "case.toml", {"policies.radius=averaged", "time.end=0.5",
                                                           "output.snapshot_times=[0.1, 0.57]"});
   CHECK(c.policies.radius == "averaged");
