@@ -267,6 +267,32 @@ TEST_CASE("all diameters equal: EMPS equals classic on a perfect lattice interio
   CHECK(d.lap <= 1e-12);
 }
 
+TEST_CASE("all diameters equal: the area free-surface test equals the number-density test",
+          "[emps]") {
+  // On the same block, perfect and jittered: V_j = l0^2 for all, so sum V_j w = l0^2 n and V0 =
+  // l0^2 n0.
+  for (const double amplitude : {0.0, 0.3}) {
+    ParticleCloud<2> cloud = square_block<2>(30, l0);
+    jitter(cloud, amplitude, l0, 23);
+    const ClassicLists classic(cloud, params);
+    const EmpsLists emps(cloud, params);
+    std::vector<double> n_c(cloud.size()), n_e(cloud.size());
+    number_density(classic.list, n_c);
+    number_density(emps.list, n_e);
+    std::vector<char> by_density(cloud.size()), by_area(cloud.size());
+    detect_free_surface(NumberDensitySurface{}, cloud, classic.list, classic.ref, n_c, by_density);
+    detect_free_surface(AreaSurface{}, cloud, emps.list, emps.ref, n_e, by_area);
+    int differ = 0, flagged = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      differ += by_density[i] != by_area[i];
+      flagged += by_density[i];
+    }
+    INFO("jitter " << amplitude << " l0: " << flagged << " flagged, " << differ << " differ");
+    CHECK(flagged > 0);
+    CHECK(differ == 0);
+  }
+}
+
 TEST_CASE("all diameters equal: EMPS differs from classic on a jittered lattice (reported)",
           "[emps]") {
   for (const double amplitude : {0.1, 0.2, 0.3}) {
