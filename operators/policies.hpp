@@ -2,20 +2,18 @@
 // the MPS step needs to use them. Each alternative lives in its own header with its formula and
 // reference.
 //
-//   axis          names                                                    applied in
-//   radius        uniform, averaged                                        build_neighbour_list
-//   (with weight) weight        none, length_ratio, volume_ratio build_neighbour_list (with radius)
-//   gradient      classic, directional, cmps                               pressure_gradient
-//   (gradient.hpp) divergence    classic, directional divergence           (divergence.hpp)
-//   laplacian     classic, instantaneous                                   laplacian,
-//   laplacian_coefficients free_surface  number_density, area, area_scaled, neighbour_count,
-//   detect_free_surface  (free_surface.hpp)
-//                 alpha_shape
+//   axis          names                                   applied in
+//   radius        uniform, averaged                       build_neighbour_list (with weight)
+//   weight        none, length_ratio, volume_ratio        build_neighbour_list (with radius)
+//   gradient      classic, directional, cmps              pressure_gradient (gradient.hpp)
+//   divergence    classic, directional                    divergence (divergence.hpp)
+//   laplacian     classic, instantaneous                  laplacian, laplacian_coefficients
+//   free_surface  number_density, area, area_scaled,      detect_free_surface (free_surface.hpp)
+//                 neighbour_count, alpha_shape
 //
 // Use: build the list once per step (one visit on radius x weight, which are applied together),
 // then visit each phase's own variant once, e.g.
-//   std::visit([&](const auto& g) { pressure_gradient(g, cloud, list, ref, p, grad); },
-//   policies.gradient);
+//   std::visit([&](const auto& g) { pressure_gradient(g, cloud, list, ref, p, grad); }, gradient);
 // Never visit all axes at once (design.md "Policies").
 #pragma once
 

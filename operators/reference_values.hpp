@@ -1,13 +1,12 @@
 // Reference values of the operators (method.md section 2), computed at start, never typed in.
 //
-// For particle i with diameter L_i, on its reference arrangement A_i:
-//   n0_i      = sum_{j in A_i} s(L_i, L_j) w(r_ij, R_n(i, j))            number density at re_n
-//   (scaled weight) n0_lap_i  = sum_{j in A_i} s(L_i, L_j) w(r_ij, R_lap(i, j))          number
-//   density at re_lap lambda0_i = sum r_ij^2 s w(r_ij, R_lap) / sum s w(r_ij, R_lap)       at
-//   re_lap N0_i      = #{ j in A_i : r_ij < R_n(i, j) }                           neighbour count
-//   at re_n V0_i      = sum_{j in A_i} V_j w(r_ij, R_n(i, j))                      area test,
-//   unscaled weight V0s_i     = sum_{j in A_i} V_j s(L_i, L_j) w(r_ij, R_n(i, j)) area_scaled test
-//   (seed's literal form)
+// For particle i with diameter L_i, on its reference arrangement A_i (sums over j in A_i):
+//   n0_i        = sum s(L_i, L_j) w(r_ij, R_n(i, j))              number density at re_n
+//   n0_lap_i    = sum s(L_i, L_j) w(r_ij, R_lap(i, j))            number density at re_lap
+//   lambda0_i   = sum r_ij^2 s w(r_ij, R_lap) / n0_lap_i          at re_lap
+//   N0_i        = #{ j : r_ij < R_n(i, j) }                       neighbour count at re_n
+//   V0_i        = sum V_j w(r_ij, R_n(i, j))                      area test (unscaled weight)
+//   V0_scaled_i = sum V_j s(L_i, L_j) w(r_ij, R_n(i, j))          area_scaled test (seed's form)
 // with the same radius policy R and weight scaling s as the neighbour list, and V_j = L_j^d.
 //
 // The reference arrangement: a square (cubic) lattice of spacing l0 (= NeighbourParams::l0), axes
