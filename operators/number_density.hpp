@@ -1,8 +1,9 @@
 // Particle number densities (Koshizuka & Oka 1996; EMPS directional form: Toyota & Kobayashi, seed
 // Table 1), read from the stored pairs of the neighbour list (weights at re_n, size-scaled):
 //   scalar       n_i     = sum_{j!=i} w_ij
-//   directional  n_{k,i} = sum_{j!=i} (r_{k,ij}^2 / r_ij^2) w_ij,  k = x, y(, z);  sum_k n_{k,i} =
-//   n_i count        N_i     = #{ j : 0 < r_ij < R_n(i, j) }  (Tanaka & Masunaga 2010)
+//   directional  n_{k,i} = sum_{j!=i} (r_{k,ij}^2 / r_ij^2) w_ij,  k = x, y(, z)
+//                (so sum_k n_{k,i} = n_i)
+//   count        N_i     = #{ j : 0 < r_ij < R_n(i, j) }  (Tanaka & Masunaga 2010)
 #pragma once
 
 #include "operators/neighbour_list.hpp"
