@@ -143,10 +143,86 @@ TEST_CASE("a hex-packed 19-member group gets its own reference values, members i
                              << "), fluid n0 = " << fluid.n0);
   CHECK(ref.n0[middle] >= members);
   CHECK(ref.n0[middle] > fluid.n0);
-  // Every member reads n = n0 on its own arrangement (the cloud is that arrangement minus the
-  // fluid, so not here), and members related by the hexagon's symmetry share their values.
+  // Mirror images through the centre (x -> -x and y -> -y, symmetries of both the hexagon and the
+  // square lattice through its centre) share their values.
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    CHECK(ref.n0[i] > 0.0);
+    for (std::size_t j = 0; j < cloud.size(); ++j) {
+      const Vec<2> q = cloud.position[i] - centre, r = cloud.position[j] - centre;
+      if ((Vec<2>(-q.x(), q.y()) - r).norm() < 1e-12 || (Vec<2>(q.x(), -q.y()) - r).norm() < 1e-12)
+        CHECK(ref.n0[i] == Approx(ref.n0[j]).epsilon(1e-12));
+    }
+}
+
+namespace {
+
+// Builds the reference arrangement by hand (the body plus the lattice through its centroid, points
+// closer than (L_k + l0)/2 to a body particle left out), runs the operators on it through the
+// neighbour list, and checks that every body particle reads its reference values.
+template <class R, class S>
+void check_body_reads_its_reference(const ParticleCloud<2>& body, const NeighbourParams& params) {
+  const double l0 = params.l0;
+  const ReferenceValues ref = reference_values<R, S, 2>(body, params);
+  Vec<2> centroid = Vec<2>::Zero();
+  double total = 0.0;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    centroid += body.volume(i) * body.position[i];
+    total += body.volume(i);
+  }
+  centroid /= total;
+  ParticleCloud<2> arrangement = body;
+  for (int a = -40; a <= 40; ++a)
+    for (int b = -40; b <= 40; ++b) {
+      const Vec<2> x = centroid + Vec<2>(a, b) * l0;
+      bool overlaps = false;
+      for (std::size_t k = 0; k < body.size(); ++k)
+        overlaps |= (x - body.position[k]).norm() < 0.5 * (body.diameter[k] + l0) * (1 - 1e-9);
+      if (!overlaps)
+        arrangement.add(ParticleKind::fluid, l0, 1000.0, x);
+    }
+  NeighbourList<2> list;
+  build_neighbour_list<R, S>(arrangement, params, list);
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    double n = 0, n_lap = 0, r2w = 0, area = 0, N = 0;
+    for (const auto& pair : list.of(i)) {
+      n += pair.w_n;
+      n_lap += pair.w_lap;
+      r2w += pair.dist * pair.dist * pair.w_lap;
+      area += arrangement.volume(pair.j) * pair.w_n_raw;
+      N += pair.w_n_raw > 0.0;
+    }
+    CHECK(n == Approx(ref.n0[i]).epsilon(1e-12));
+    CHECK(n_lap == Approx(ref.n0_lap[i]).epsilon(1e-12));
+    CHECK(r2w / n_lap == Approx(ref.lambda0[i]).epsilon(1e-12));
+    CHECK(area == Approx(ref.V0[i]).epsilon(1e-12));
+    CHECK(N == ref.N0[i]);
+  }
+}
+
+} // namespace
+
+TEST_CASE("a body on its own reference arrangement reads its reference values", "[reference]") {
+  const double l0 = 0.005;
+  const NeighbourParams params{2.1, 3.1, l0};
+  SECTION("a 5x grain, averaged radius, length-ratio weight") {
+    ParticleCloud<2> grain;
+    grain.add(ParticleKind::soil, 5 * l0, 2650.0, Vec<2>(0.3, 0.2));
+    check_body_reads_its_reference<AveragedRadius, LengthRatioWeight>(grain, params);
+  }
+  SECTION("a 10x grain, averaged radius, volume-ratio weight") {
+    ParticleCloud<2> grain;
+    grain.add(ParticleKind::soil, 10 * l0, 2650.0, Vec<2>(0.3, 0.2));
+    check_body_reads_its_reference<AveragedRadius, VolumeRatioWeight>(grain, params);
+  }
+  SECTION("a hex-packed 19-member group, uniform radius") {
+    ParticleCloud<2> group;
+    const Vec<2> a(l0, 0.0), b(0.5 * l0, std::sqrt(3.0) / 2 * l0);
+    for (int p = -2; p <= 2; ++p)
+      for (int q = -2; q <= 2; ++q)
+        if (std::abs(p + q) <= 2)
+          group.add(ParticleKind::soil, l0, 3500.0, Vec<2>(0.1, 0.1) + p * a + q * b,
+                    Vec<2>::Zero(), 3);
+    check_body_reads_its_reference<UniformRadius, NoWeightScaling>(group, params);
+  }
 }
 
 TEST_CASE("PPE matrix symmetry follows from the policy set", "[reference][policies]") {
