@@ -45,7 +45,7 @@ def run_row(model, folder):
             "settle_time_5pct_s": soil.get("settle_time_5pct_s"),
             "soil_centroid_travel_m": soil.get("centroid_travel_m"),
             "max_relative_overlap": soil.get("max_relative_overlap"),
-            "escaped": s.get("escaped")}
+            "escaped": s.get("escaped"), "build": s.get("build", {}).get("git_revision", "")}
 
 
 def num(x):
@@ -122,7 +122,7 @@ def main():
     run_cols = ["model", "seed", "status", "simulated_time_s", "fluid", "soil", "groups", "steps", "wall_time_s",
                 "us_per_particle_step", "ppe_iterations_mean", "soil_peak_kinetic_energy", "settle_time_s",
                 "settled", "settle_time_5pct_s", "soil_centroid_travel_m", "max_relative_overlap", "escaped",
-                "reason"]
+                "build", "reason"]
     with open(out / "runs.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=run_cols, extrasaction="ignore", lineterminator="\n")
         w.writeheader()
@@ -169,6 +169,10 @@ def main():
             lines.append("- %s seed %s: %s at t = %s s: %s" % (r["model"], r["seed"], r["status"],
                                                              g(num(r["simulated_time_s"])), r["reason"]))
         lines.append("")
+    builds = sorted({r["build"] for r in all_runs if r["build"]})
+    if builds:
+        lines += ["mpslab build (git revision at configure time) of the runs: %s." % ", ".join("`%s`" % b for b in builds),
+                  ""]
     lines.append("Per-run figures: runs.csv. Figures: snapshots.png, soil_energy.png.")
     (out / "table.md").write_text("\n".join(lines) + "\n")
     print("wrote %s" % (out / "table.md"))
