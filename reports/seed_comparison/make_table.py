@@ -171,7 +171,7 @@ def main():
         lines.append("")
     builds = sorted({r["build"] for r in all_runs if r["build"]})
     if builds:
-        lines += ["mpslab build (git revision at configure time) of the runs: %s." % ", ".join("`%s`" % b for b in builds),
+        lines += ["mpslab builds of the runs (build.git_revision in summary.json): %s." % ", ".join("`%s`" % b for b in builds),
                   ""]
     lines.append("Per-run figures: runs.csv. Figures: snapshots.png, soil_energy.png.")
     (out / "table.md").write_text("\n".join(lines) + "\n")
