@@ -88,3 +88,31 @@ TEMPLATE_LIST_TEST_CASE("a 5x grain inside the block: misflagged neighbours are 
     WARN(report.str());
   }
 }
+
+TEMPLATE_TEST_CASE("a 3D cube: the outer layer is surface, the inside is not", "[free_surface]",
+                   NumberDensitySurface, AreaSurface, AreaScaledSurface, NeighbourCountSurface) {
+  constexpr int n = 10;
+  const ParticleCloud<3> cloud = square_block<3>(n, l0);
+  const Prepared<AveragedRadius, LengthRatioWeight, 3> lists(cloud, params);
+  std::vector<double> density(cloud.size());
+  number_density(lists.list, density);
+  std::vector<char> surface(cloud.size());
+  detect_free_surface(TestType{}, cloud, lists.list, lists.ref, density, surface);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const double d = depth<3>(cloud.position[i], n, l0);
+    if (d < 1.0)
+      CHECK(surface[i] == 1);
+    if (d > 2.0)
+      CHECK(surface[i] == 0);
+  }
+}
+
+TEST_CASE("the alpha-shape test is 2D only", "[free_surface]") {
+  const ParticleCloud<3> cloud = square_block<3>(4, l0);
+  const Prepared<UniformRadius, NoWeightScaling, 3> lists(cloud, params);
+  std::vector<double> density(cloud.size());
+  std::vector<char> surface(cloud.size());
+  CHECK_THROWS_AS(
+      detect_free_surface(AlphaShapeSurface{}, cloud, lists.list, lists.ref, density, surface),
+      std::invalid_argument);
+}
