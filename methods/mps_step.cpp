@@ -51,6 +51,7 @@ void MpsStep::remove_particles(const std::vector<char>& removed) {
   keep(ref_.N0);
   keep(ref_.V0);
   keep(ref_.V0_scaled);
+  keep(a_hydro_); // one per particle, handed to the soil integrator after the step
 }
 
 void MpsStep::save(StateWriter& out) const {
