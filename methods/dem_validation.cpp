@@ -85,7 +85,8 @@ void validate_initial_soil(const SoilMembers& soil, std::span<const RigidBody> b
       const double overlap = 0.5 * (soil.diameter[i] + soil.diameter[j]) - dist;
       require(overlap <= tol * std::min(soil.diameter[i], soil.diameter[j]),
               particle(cloud_index, i) + " and " + particle(cloud_index, j) +
-                  " overlap at start by " + std::to_string(overlap) + " m");
+                  " overlap at start by " + std::to_string(overlap) +
+                  " m (expected grains that at most touch)");
     });
 }
 

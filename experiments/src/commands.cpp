@@ -44,6 +44,14 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
   const bool writer = mpi_rank() == 0;
   if (!writer) // other ranks compute the same run for the distributed solve; only rank 0 writes
     folder = (std::filesystem::temp_directory_path() / fmt::format("mpslab-rank{}-{}", mpi_rank(), getpid())).string();
+  // Bad input found once the folder exists (a particle file, the soil): remove the folder if this run made it.
+  std::error_code ec;
+  const bool folder_existed = std::filesystem::exists(folder, ec);
+  auto bad_input = [&](const std::string& message) {
+    if (!folder_existed && args.resume.empty()) std::filesystem::remove_all(folder, ec);
+    std::cerr << "error: " << message << "\n";
+    return 2;
+  };
   try {
     const RunOutcome outcome = run_simulation(config, folder, !args.resume.empty());
     if (!writer) std::filesystem::remove_all(folder);
@@ -57,9 +65,15 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
     }
     if (writer) std::cout << "run complete: " << folder << "\n";
     return 0;
+  } catch (const ParticleFileError& e) { // names the file, line and column
+    return bad_input(e.what());
   } catch (const std::invalid_argument& e) { // bad input found before the run started
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    const std::string what = e.what();
+    if (what.rfind("DEM: ", 0) != 0) return bad_input(what);
+    // The soil checks know particle indices, not files: name where the soil came from.
+    if (!config.particles.file.empty())
+      return bad_input(fmt::format("{}: {} (particles numbered from 0 in file order)", config.particles.file, what));
+    return bad_input(fmt::format("{}: [soil] and [dem]: {}", config.source_path, what));
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 3;

@@ -13,6 +13,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace mpslab {
 namespace {
@@ -189,6 +190,15 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
       *path = std::filesystem::absolute(std::filesystem::path(source_name).parent_path() / *path)
                   .lexically_normal()
                   .string();
+  // Input files must exist before anything runs (a missing front reference would be silently skipped).
+  const std::pair<const char*, const std::string*> inputs[] = {
+      {"particles.file", &config.particles.file}, {"output.front_reference", &config.output.front_reference}};
+  for (const auto& [key, path] : inputs) {
+    std::error_code ec;
+    if (path->empty() || std::filesystem::is_regular_file(*path, ec)) continue;
+    origins.fail(key, fmt::format("expected an existing file, got '{}' ({})", *path,
+                                  std::filesystem::is_directory(*path, ec) ? "a directory" : "no such file"));
+  }
   validate_config(config, [&](const std::string& key, const std::string& message) {
     origins.fail(key, message);
   });

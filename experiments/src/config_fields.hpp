@@ -4,6 +4,7 @@
 
 #include "experiments/src/config.hpp"
 #include "experiments/src/policy_names.hpp"
+#include "methods/dem_parameters.hpp"
 
 #include <limits>
 #include <string>
@@ -125,7 +126,7 @@ void visit_fields(DemConfig& s, Visitor&& v) {
   v("wall_restitution", s.wall_restitution, between(0.01, 1.0));
   v("wall_friction", s.wall_friction, non_negative(10.0));
   v("rolling_friction", s.rolling_friction, non_negative(10.0));
-  v("dt_fraction", s.dt_fraction, between(1e-4, 0.2));
+  v("dt_fraction", s.dt_fraction, between(1e-4, DemParameters::max_dt_fraction)); // resolves the contact
   v("max_overlap", s.max_overlap, positive(1.0));
 }
 
