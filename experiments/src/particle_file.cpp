@@ -45,6 +45,10 @@ ParticleCloud<2> read_particle_file(const std::string& path) {
     throw ParticleFileError(fmt::format("{}: expected a particle file, got a directory", path));
   std::ifstream in(path);
   if (!in) throw ParticleFileError(fmt::format("{}: cannot open the particle file", path));
+  return read_particle_file(in, path);
+}
+
+ParticleCloud<2> read_particle_file(std::istream& in, const std::string& path) {
   std::string line;
   int number_of_line = 0;
   std::vector<std::string> header;

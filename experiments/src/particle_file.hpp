@@ -9,6 +9,7 @@
 
 #include "operators/particle_cloud.hpp"
 
+#include <istream>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,8 @@ public:
 };
 
 ParticleCloud<2> read_particle_file(const std::string& path);
+// The same from a stream; `name` stands for the file in messages (the fuzzing harness reads from memory).
+ParticleCloud<2> read_particle_file(std::istream& in, const std::string& name);
 void write_particle_file(const std::string& path, const ParticleCloud<2>& cloud);
 
 } // namespace mpslab
