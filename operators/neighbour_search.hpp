@@ -75,11 +75,14 @@ public:
     const std::size_t n = position_.size();
     offset.assign(n + 1, 0);
     const int threads = omp_get_max_threads();
-    std::vector<std::vector<Pair>> local(threads);
+    std::vector<std::vector<Pair>*> local(threads);
 #pragma omp parallel num_threads(threads)
     {
-      auto& mine = local[omp_get_thread_num()];
-      mine.reserve(n / threads * 32 + 16);
+      // Each thread's buffer outlives the call (OpenMP keeps its threads), so a step does not page in fresh
+      // memory for its pairs.
+      static thread_local std::vector<Pair> mine;
+      mine.clear();
+      local[omp_get_thread_num()] = &mine;
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         std::size_t count = 0;
@@ -93,9 +96,9 @@ public:
     std::partial_sum(offset.begin(), offset.end(), offset.begin());
     pairs.resize(offset[n]);
     std::size_t at = 0;
-    for (auto& part : local) {
-      std::copy(part.begin(), part.end(), pairs.begin() + at);
-      at += part.size();
+    for (auto* part : local) {
+      std::copy(part->begin(), part->end(), pairs.begin() + at);
+      at += part->size();
     }
   }
 

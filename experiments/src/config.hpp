@@ -15,7 +15,7 @@ struct GeometryConfig {
   double tank_height = 0.4;
   double column_width = 0.2;
   double column_height = 0.3;
-  int wall_layers = 1;        // wall particles (pressure unknowns)
+  int wall_layers = 2;        // wall particles (pressure unknowns); 2 keeps dummies beyond re_n of the fluid
   double wall_thickness = 0;  // wall + dummy thickness in l0; 0 = derived: covers re_lap l0
   double domain_margin = 0.5; // particles above tank_height + margin (or outside the walls) have escaped, m
 };

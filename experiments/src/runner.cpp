@@ -9,6 +9,7 @@
 #include "experiments/src/scenario.hpp"
 #include "experiments/src/soil_coupling.hpp"
 #include "experiments/src/step_settings.hpp"
+#include "linear_solvers/matrix_market.hpp"
 #include "methods/time_step.hpp"
 #include "operators/alpha_shape.hpp"
 
@@ -58,6 +59,7 @@ struct LoopState {
   std::size_t escaped = 0;
   double particle_steps = 0.0;
   double initial_area = 0.0;
+  bool dumped = false; // the PPE system was written (solver.dump_time)
 };
 
 std::string default_run_folder(const RunConfig& config) {
@@ -160,6 +162,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
     out.put(loop.escaped);
     out.put(loop.particle_steps);
     out.put(loop.initial_area);
+    out.put(loop.dumped);
     out.put(last.solve.iterations);
     out.put(last.solve.relative_residual);
     out.put(last.unknowns);
@@ -180,6 +183,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
     in.get(loop.escaped);
     in.get(loop.particle_steps);
     in.get(loop.initial_area);
+    in.get(loop.dumped);
     in.get(last.solve.iterations);
     in.get(last.solve.relative_residual);
     in.get(last.unknowns);
@@ -210,6 +214,12 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
       loop.particle_steps += static_cast<double>(cloud.size());
       last = step.advance(cloud, dt, steps, t);
       soil.advance(cloud, step, dt);
+      if (config.solver.dump_time >= 0 && !loop.dumped && t + dt >= config.solver.dump_time - 1e-12) {
+        // The PPE system of this step, for outside tools and the solver tests (Matrix Market).
+        write_matrix_market(folder + "/ppe_A.mtx", step.last_system().A, step.last_system().symmetry);
+        write_matrix_market_vector(folder + "/ppe_b.mtx", step.last_system().b);
+        loop.dumped = true;
+      }
       loop.escaped += last.escaped;
       record.add_step(last, dt);
       t += dt;
