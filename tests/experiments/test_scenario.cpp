@@ -38,7 +38,7 @@ double min_gap(const ParticleCloud<2>& cloud, ParticleKind a, ParticleKind b) {
 } // namespace
 
 TEST_CASE("the tank's wall and dummy layers cover re_lap l0", "[scenario]") {
-  GeometryConfig g{0.1, 0.1, 0.05, 0.05};
+  GeometryConfig g{0.1, 0.1, 0.05, 0.05, 2};
   CHECK(wall_layer_count(g, 3.1) == 3);
   CHECK(wall_layer_count(g, 2.1) == 2);
   CHECK(wall_layer_count(g, 4.0) == 4);
@@ -48,8 +48,14 @@ TEST_CASE("the tank's wall and dummy layers cover re_lap l0", "[scenario]") {
   double deepest = 0;
   for (const auto& x : cloud.position) deepest = std::min(deepest, x.y());
   CHECK(deepest == Approx(-0.025));
-  CHECK(cloud.count(ParticleKind::wall) > 0);
-  CHECK(cloud.count(ParticleKind::dummy) > 2 * cloud.count(ParticleKind::wall) - 10);
+  // Two wall layers (the default) and one dummy layer: the wall layers are the inner two at every face.
+  CHECK(cloud.count(ParticleKind::dummy) > 0);
+  CHECK(cloud.count(ParticleKind::wall) > cloud.count(ParticleKind::dummy));
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.kind[i] == ParticleKind::dummy) {
+      const Vec<2>& x = cloud.position[i];
+      CHECK((x.x() < -0.02 || x.x() > 0.12 || x.y() < -0.02));
+    }
 }
 
 TEST_CASE("the water column starts at (l0/2, l0/2) on a square lattice", "[scenario]") {
