@@ -218,87 +218,35 @@ std::vector<SoilBodyRecord> SoilIntegrator::body_records() const {
 } // namespace mpslab
 
 namespace mpslab {
-namespace {
 
-void put_loads(StateWriter& out, const std::vector<BodyLoad>& loads) {
-  out.put(loads.size());
-  for (const auto& l : loads) {
-    out.put(l.force);
-    out.put(l.torque);
+// One field list for both directions (Archive = StateWriter with const state, StateReader otherwise).
+template <class Archive, class Integrator>
+void SoilIntegrator::serialize(Archive& a, Integrator& s) {
+  std::size_t n = s.bodies_.size();
+  a.io(n);
+  if constexpr (!std::is_const_v<Integrator>) s.bodies_.resize(n);
+  for (auto& b : s.bodies_)
+    a.io(b.group, b.members, b.body_offset, b.mass, b.inertia, b.centre, b.velocity, b.angle, b.angular_velocity);
+  a.io(s.soil_.position, s.soil_.velocity, s.soil_.angular_velocity, s.soil_.diameter, s.soil_.mass, s.soil_.body);
+  a.io(s.cloud_index_);
+  for (auto* loads : {&s.contact_load_, &s.hydrodynamic_load_, &s.mean_contact_load_}) {
+    std::size_t m = loads->size();
+    a.io(m);
+    if constexpr (!std::is_const_v<Integrator>) loads->resize(m);
+    for (auto& l : *loads) a.io(l.force, l.torque);
   }
+  a.io(s.contact_duration_, s.dt_dem_, s.last_substep_, s.time_, s.max_overlap_, s.max_relative_overlap_);
+  a.io(s.substeps_, s.contacts_started_);
 }
-
-void get_loads(StateReader& in, std::vector<BodyLoad>& loads) {
-  std::size_t n = 0;
-  in.get(n);
-  loads.resize(n);
-  for (auto& l : loads) {
-    in.get(l.force);
-    in.get(l.torque);
-  }
-}
-
-} // namespace
 
 void SoilIntegrator::save(StateWriter& out) const {
-  out.put(bodies_.size());
-  for (const auto& b : bodies_) {
-    out.put(b.group);
-    out.put(b.members);
-    out.put(b.body_offset);
-    out.put(b.mass);
-    out.put(b.inertia);
-    out.put(b.centre);
-    out.put(b.velocity);
-    out.put(b.angle);
-    out.put(b.angular_velocity);
-  }
-  out.put(soil_.position);
-  out.put(soil_.velocity);
-  out.put(soil_.angular_velocity);
-  out.put(soil_.diameter);
-  out.put(soil_.mass);
-  out.put(soil_.body);
-  out.put(cloud_index_);
+  serialize(out, *this);
   contacts_.save(out);
-  put_loads(out, contact_load_);
-  put_loads(out, hydrodynamic_load_);
-  put_loads(out, mean_contact_load_);
-  for (double x : {contact_duration_, dt_dem_, last_substep_, time_, max_overlap_, max_relative_overlap_}) out.put(x);
-  out.put(substeps_);
-  out.put(contacts_started_);
 }
 
 void SoilIntegrator::load(StateReader& in) {
-  std::size_t n = 0;
-  in.get(n);
-  bodies_.resize(n);
-  for (auto& b : bodies_) {
-    in.get(b.group);
-    in.get(b.members);
-    in.get(b.body_offset);
-    in.get(b.mass);
-    in.get(b.inertia);
-    in.get(b.centre);
-    in.get(b.velocity);
-    in.get(b.angle);
-    in.get(b.angular_velocity);
-  }
-  in.get(soil_.position);
-  in.get(soil_.velocity);
-  in.get(soil_.angular_velocity);
-  in.get(soil_.diameter);
-  in.get(soil_.mass);
-  in.get(soil_.body);
-  in.get(cloud_index_);
+  serialize(in, *this);
   contacts_.load(in);
-  get_loads(in, contact_load_);
-  get_loads(in, hydrodynamic_load_);
-  get_loads(in, mean_contact_load_);
-  for (double* x : {&contact_duration_, &dt_dem_, &last_substep_, &time_, &max_overlap_, &max_relative_overlap_})
-    in.get(*x);
-  in.get(substeps_);
-  in.get(contacts_started_);
 }
 
 } // namespace mpslab

@@ -79,6 +79,8 @@ public:
   // The whole integrator state (bodies, members, contact history, loads, counters), for checkpoints.
   void save(StateWriter& out) const;
   void load(StateReader& in);
+  template <class Archive, class Integrator>
+  static void serialize(Archive& archive, Integrator& integrator);
   const SpringDashpotContacts& contacts() const { return contacts_; }
 
 private:

@@ -40,6 +40,11 @@ public:
     put(v.size());
     for (const auto& x : v) put(x);
   }
+  // io(x): the same call saves (here) and loads (StateReader), so one field list serves both directions.
+  template <class... T>
+  void io(const T&... values) {
+    (put(values), ...);
+  }
   const std::string& bytes() const { return buffer_; }
 
 private:
@@ -80,6 +85,10 @@ public:
     if (n > bytes_.size()) throw std::runtime_error("checkpoint is corrupt (vector length)");
     v.resize(n);
     for (auto& x : v) get(x);
+  }
+  template <class... T>
+  void io(T&... values) {
+    (get(values), ...);
   }
   bool done() const { return at_ == bytes_.size(); }
 

@@ -62,6 +62,14 @@ struct LoopState {
   bool dumped = false; // the PPE system was written (solver.dump_time)
 };
 
+// The loop state and the last step's figures (the next time-series row shows them), saved and loaded alike.
+template <class Archive, class Loop, class Report>
+void loop_fields(Archive& a, Loop& loop, Report& last) {
+  a.io(loop.t, loop.steps, loop.next_row, loop.next_snapshot, loop.escaped, loop.particle_steps, loop.initial_area,
+       loop.dumped);
+  a.io(last.solve.iterations, last.solve.relative_residual, last.unknowns, last.surface);
+}
+
 std::string default_run_folder(const RunConfig& config) {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
@@ -155,18 +163,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
   auto save_checkpoint = [&] {
     StateWriter out;
     out.put(series.bytes_written());
-    out.put(loop.t);
-    out.put(loop.steps);
-    out.put(loop.next_row);
-    out.put(loop.next_snapshot);
-    out.put(loop.escaped);
-    out.put(loop.particle_steps);
-    out.put(loop.initial_area);
-    out.put(loop.dumped);
-    out.put(last.solve.iterations);
-    out.put(last.solve.relative_residual);
-    out.put(last.unknowns);
-    out.put(last.surface);
+    loop_fields(out, loop, last);
     save_cloud(out, cloud);
     step.save(out);
     record.save(out);
@@ -176,18 +173,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
   };
   if (checkpoint) {
     StateReader& in = *checkpoint;
-    in.get(loop.t);
-    in.get(loop.steps);
-    in.get(loop.next_row);
-    in.get(loop.next_snapshot);
-    in.get(loop.escaped);
-    in.get(loop.particle_steps);
-    in.get(loop.initial_area);
-    in.get(loop.dumped);
-    in.get(last.solve.iterations);
-    in.get(last.solve.relative_residual);
-    in.get(last.unknowns);
-    in.get(last.surface);
+    loop_fields(in, loop, last);
     load_cloud(in, cloud);
     step.load(in);
     record.load(in);
