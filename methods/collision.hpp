@@ -1,10 +1,13 @@
-// Particle collision model of the textbook sample code (Koshizuka 2005, "Particle Method", Maruzen): a pair closer
-// than d_c = (L_i + L_j)/2 - (1 - alpha_c) min(L_i, L_j) (alpha_c = 0.5: 0.5 L for equal sizes) that is
-// approaching exchanges momentum along the line of centres with restitution e (0.2):
-//   du_i = (1 + e) m_j / (m_i + m_j) ((u_j - u_i) . n) n,   n = r_ij / |r_ij|,  wall/dummy/soil j of infinite mass.
-// Only fluid particles are changed (soil-soil contact belongs to DEM, walls do not move); each fluid particle sums
-// its own changes (no shared writes), then r*_i += dt du_i. Distances are taken at the current positions; the
-// neighbour list only supplies the candidates (its skin covers the move since it was built).
+// Particle collision model of the textbook sample code (Koshizuka 2005, "Particle Method",
+// Maruzen): a pair closer than d_c = (L_i + L_j)/2 - (1 - alpha_c) min(L_i, L_j) (alpha_c = 0.5:
+// 0.5 L for equal sizes) that is approaching exchanges momentum along the line of centres with
+// restitution e (0.2):
+//   du_i = (1 + e) m_j / (m_i + m_j) ((u_j - u_i) . n) n,   n = r_ij / |r_ij|,  wall/dummy/soil j
+//   of infinite mass.
+// Only fluid particles are changed (soil-soil contact belongs to DEM, walls do not move); each
+// fluid particle sums its own changes (no shared writes), then r*_i += dt du_i. Distances are taken
+// at the current positions; the neighbour list only supplies the candidates (its skin covers the
+// move since it was built).
 #pragma once
 
 #include "operators/neighbour_list.hpp"
@@ -17,7 +20,8 @@ namespace mpslab {
 
 struct TextbookCollision {
   static constexpr std::string_view name = "on";
-  static constexpr std::string_view description = "textbook collision, restitution 0.2, d_c = 0.5 L (Koshizuka 2005)";
+  static constexpr std::string_view description =
+      "textbook collision, restitution 0.2, d_c = 0.5 L (Koshizuka 2005)";
   double restitution = 0.2;
   double alpha_c = 0.5;
 
@@ -27,26 +31,32 @@ struct TextbookCollision {
     std::vector<Vec<2>> du(n, Vec<2>::Zero());
     std::vector<int> hits(n, 0);
     for_each_particle(n, [&](std::size_t i) {
-      if (cloud.kind[i] != ParticleKind::fluid) return;
+      if (cloud.kind[i] != ParticleKind::fluid)
+        return;
       const double m_i = cloud.mass(i);
       for (const auto& pair : list.of(i)) {
         const std::size_t j = pair.j;
         const double L_i = cloud.diameter[i], L_j = cloud.diameter[j];
         const double d_c = 0.5 * (L_i + L_j) - (1.0 - alpha_c) * std::min(L_i, L_j);
-        const Vec<2> r = cloud.position[j] - cloud.position[i]; // current positions, not the stored pair
+        const Vec<2> r =
+            cloud.position[j] - cloud.position[i]; // current positions, not the stored pair
         const double dist = r.norm();
-        if (dist >= d_c || dist <= 0.0) continue;
+        if (dist >= d_c || dist <= 0.0)
+          continue;
         const Vec<2> e = r / dist;
         const double approach = (cloud.velocity[j] - cloud.velocity[i]).dot(e);
-        if (approach >= 0.0) continue;
-        const double share = cloud.kind[j] == ParticleKind::fluid ? cloud.mass(j) / (m_i + cloud.mass(j)) : 1.0;
+        if (approach >= 0.0)
+          continue;
+        const double share =
+            cloud.kind[j] == ParticleKind::fluid ? cloud.mass(j) / (m_i + cloud.mass(j)) : 1.0;
         du[i] += (1.0 + restitution) * share * approach * e;
         ++hits[i];
       }
     });
     std::size_t total = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (!hits[i]) continue;
+      if (!hits[i])
+        continue;
       cloud.velocity[i] += du[i];
       cloud.position[i] += dt * du[i];
       total += hits[i];

@@ -1,6 +1,7 @@
 // EMPS incompressibility (Toyota & Kobayashi, seed Table 1): a divergence-free velocity,
 //   lap p_i = (rho / dt_MPS) div u*_i,
-// so that no reference number density is needed when sizes differ. Drifts in volume (nothing restores n0).
+// so that no reference number density is needed when sizes differ. Drifts in volume (nothing
+// restores n0).
 #pragma once
 
 #include <string_view>

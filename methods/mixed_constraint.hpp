@@ -1,7 +1,10 @@
-// Mixed source (Tanaka & Masunaga 2010, JCP 229:4279): divergence-free velocity plus a relaxed density term,
-//   lap p_i - (alpha rho / dt^2) p_i = (rho / dt) div u*_i - gamma (rho / dt^2) (n_i - n0_i) / n0_i.
-// Both n_i and div u*_i are taken at the predicted positions r* (after the explicit step and collisions), as
-// PolyMPS does (TinyMPS takes start-of-step positions). Defaults: gamma = 0.01, alpha = 0.
+// Mixed source (Tanaka & Masunaga 2010, JCP 229:4279): divergence-free velocity plus a relaxed
+// density term,
+//   lap p_i - (alpha rho / dt^2) p_i = (rho / dt) div u*_i - gamma (rho / dt^2) (n_i - n0_i) /
+//   n0_i.
+// Both n_i and div u*_i are taken at the predicted positions r* (after the explicit step and
+// collisions), as PolyMPS does (TinyMPS takes start-of-step positions). Defaults: gamma = 0.01,
+// alpha = 0.
 #pragma once
 
 #include <string_view>

@@ -11,19 +11,27 @@ namespace {
 class Stopwatch {
 public:
   explicit Stopwatch(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~Stopwatch() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ~Stopwatch() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
 
 private:
   double& total_;
   std::chrono::steady_clock::time_point start_;
 };
 
-bool moves_with_fluid(ParticleKind k) { return k == ParticleKind::fluid; }
-bool takes_acceleration(ParticleKind k) { return k == ParticleKind::fluid || k == ParticleKind::soil; }
+bool moves_with_fluid(ParticleKind k) {
+  return k == ParticleKind::fluid;
+}
+bool takes_acceleration(ParticleKind k) {
+  return k == ParticleKind::fluid || k == ParticleKind::soil;
+}
 
 MatrixSymmetry symmetry_of(const MpsSettings& s) {
-  const bool density_symmetric = std::visit([](const auto& d) { return d.symmetric; }, s.ppe_density);
-  return ppe_matrix_symmetric(s.operators.radius, s.operators.weight, s.operators.laplacian) && density_symmetric
+  const bool density_symmetric =
+      std::visit([](const auto& d) { return d.symmetric; }, s.ppe_density);
+  return ppe_matrix_symmetric(s.operators.radius, s.operators.weight, s.operators.laplacian) &&
+                 density_symmetric
              ? MatrixSymmetry::symmetric
              : MatrixSymmetry::general;
 }
@@ -31,7 +39,8 @@ MatrixSymmetry symmetry_of(const MpsSettings& s) {
 } // namespace
 
 MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
-    : settings_(settings), symmetry_(symmetry_of(settings)), solver_(make_linear_solver(settings.solver)) {
+    : settings_(settings), symmetry_(symmetry_of(settings)),
+      solver_(make_linear_solver(settings.solver)) {
   settings_.operators.neighbours.skin = 0.4 * settings_.operators.neighbours.l0;
   NeighbourParams exact = settings_.operators.neighbours;
   exact.skin = 0.0;
@@ -42,7 +51,8 @@ void MpsStep::remove_particles(const std::vector<char>& removed) {
   auto keep = [&](auto& v) {
     std::size_t out = 0;
     for (std::size_t i = 0; i < v.size(); ++i)
-      if (!removed[i]) v[out++] = v[i];
+      if (!removed[i])
+        v[out++] = v[i];
     v.resize(out);
   };
   keep(ref_.n0);
@@ -56,12 +66,14 @@ void MpsStep::remove_particles(const std::vector<char>& removed) {
 
 void MpsStep::save(StateWriter& out) const {
   out.put(ref_.l0);
-  for (const auto* v : {&ref_.n0, &ref_.n0_lap, &ref_.lambda0, &ref_.N0, &ref_.V0, &ref_.V0_scaled}) out.put(*v);
+  for (const auto* v : {&ref_.n0, &ref_.n0_lap, &ref_.lambda0, &ref_.N0, &ref_.V0, &ref_.V0_scaled})
+    out.put(*v);
 }
 
 void MpsStep::load(StateReader& in) {
   in.get(ref_.l0);
-  for (auto* v : {&ref_.n0, &ref_.n0_lap, &ref_.lambda0, &ref_.N0, &ref_.V0, &ref_.V0_scaled}) in.get(*v);
+  for (auto* v : {&ref_.n0, &ref_.n0_lap, &ref_.lambda0, &ref_.N0, &ref_.V0, &ref_.V0_scaled})
+    in.get(*v);
 }
 
 StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, double time) {
@@ -77,26 +89,31 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
   explicit_phase(cloud, dt);
   {
     Stopwatch watch(times_.collision);
-    report.collisions = std::visit([&](const auto& c) { return c.apply(cloud, list_, dt); }, settings_.collision);
+    report.collisions =
+        std::visit([&](const auto& c) { return c.apply(cloud, list_, dt); }, settings_.collision);
   }
   {
-    // The pairs stay complete while no particle moved more than half the skin; otherwise search again.
+    // The pairs stay complete while no particle moved more than half the skin; otherwise search
+    // again.
     Stopwatch watch(times_.neighbours);
     double moved = 0.0;
-    for (std::size_t i = 0; i < n; ++i) moved = std::max(moved, (cloud.position[i] - r_start_[i]).norm());
+    for (std::size_t i = 0; i < n; ++i)
+      moved = std::max(moved, (cloud.position[i] - r_start_[i]).norm());
     NeighbourParams exact = ops.neighbours;
     report.neighbour_rebuilt = moved > 0.5 * ops.neighbours.skin;
-    if (report.neighbour_rebuilt) build_neighbour_list<2>(ops.radius, ops.weight, cloud, exact, list_);
+    if (report.neighbour_rebuilt)
+      build_neighbour_list<2>(ops.radius, ops.weight, cloud, exact, list_);
     std::visit(
         [&](const auto& r, const auto& s) {
-          refresh_neighbour_list<std::remove_cvref_t<decltype(r)>, std::remove_cvref_t<decltype(s)>>(cloud, exact,
-                                                                                                       list_);
+          refresh_neighbour_list<std::remove_cvref_t<decltype(r)>,
+                                 std::remove_cvref_t<decltype(s)>>(cloud, exact, list_);
         },
         ops.radius, ops.weight);
   }
   pressure_phase(cloud, dt, report, step, time);
   correction_phase(cloud, dt);
-  // Soil: keep the hydrodynamic acceleration, hand position and velocity back to the soil integrator.
+  // Soil: keep the hydrodynamic acceleration, hand position and velocity back to the soil
+  // integrator.
   a_hydro_.assign(n, Vec<2>::Zero());
   for (std::size_t i = 0; i < n; ++i)
     if (cloud.kind[i] == ParticleKind::soil) {
@@ -115,11 +132,15 @@ void MpsStep::explicit_phase(ParticleCloud<2>& cloud, double dt) {
   lap_u_.assign(n, Vec<2>::Zero());
   const double nu_l = settings_.fluid_viscosity, nu_mix = settings_.soil_viscosity;
   auto nu = [&](std::size_t i, std::size_t j) {
-    return cloud.kind[i] == ParticleKind::soil || cloud.kind[j] == ParticleKind::soil ? nu_mix : nu_l;
+    return cloud.kind[i] == ParticleKind::soil || cloud.kind[j] == ParticleKind::soil ? nu_mix
+                                                                                      : nu_l;
   };
-  std::visit([&](const auto& lap) { laplacian<std::remove_cvref_t<decltype(lap)>, 2>(lap, cloud, list_, ref_,
-                                                                                       cloud.velocity, lap_u_, nu); },
-             settings_.operators.laplacian);
+  std::visit(
+      [&](const auto& lap) {
+        laplacian<std::remove_cvref_t<decltype(lap)>, 2>(lap, cloud, list_, ref_, cloud.velocity,
+                                                         lap_u_, nu);
+      },
+      settings_.operators.laplacian);
   const Vec<2> g(0.0, -settings_.gravity);
   for_each_particle(n, [&](std::size_t i) {
     if (!takes_acceleration(cloud.kind[i])) {
@@ -127,11 +148,13 @@ void MpsStep::explicit_phase(ParticleCloud<2>& cloud, double dt) {
       return;
     }
     cloud.velocity[i] += dt * (lap_u_[i] + g);
-    if (moves_with_fluid(cloud.kind[i])) cloud.position[i] += dt * cloud.velocity[i];
+    if (moves_with_fluid(cloud.kind[i]))
+      cloud.position[i] += dt * cloud.velocity[i];
   });
 }
 
-void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step, double time) {
+void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step,
+                             double time) {
   const std::size_t n = cloud.size();
   const auto& ops = settings_.operators;
   {
@@ -139,27 +162,38 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
     n_.assign(n, 0.0);
     mpslab::number_density<2>(list_, n_);
     surface_.assign(n, 0);
-    std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); }, ops.free_surface);
-    for (std::size_t i = 0; i < n; ++i) report.surface += surface_[i] && cloud.kind[i] != ParticleKind::dummy;
-    const bool uses_div = std::visit([](const auto& c) { return c.uses_divergence; }, settings_.constraint);
+    std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
+               ops.free_surface);
+    for (std::size_t i = 0; i < n; ++i)
+      report.surface += surface_[i] && cloud.kind[i] != ParticleKind::dummy;
+    const bool uses_div =
+        std::visit([](const auto& c) { return c.uses_divergence; }, settings_.constraint);
     div_.assign(n, 0.0);
     if (uses_div)
-      std::visit([&](const auto& d) { divergence(d, cloud, list_, ref_, cloud.velocity, div_); }, ops.divergence);
+      std::visit([&](const auto& d) { divergence(d, cloud, list_, ref_, cloud.velocity, div_); },
+                 ops.divergence);
     lap_coefficient_.assign(n, 0.0);
-    std::visit([&](const auto& lap) { laplacian_coefficients(lap, list_, ref_, lap_coefficient_); }, ops.laplacian);
+    std::visit([&](const auto& lap) { laplacian_coefficients(lap, list_, ref_, lap_coefficient_); },
+               ops.laplacian);
 
     // Warm start: the previous pressure of each particle that is an unknown again.
     number_ppe_unknowns(cloud, list_, surface_, system_);
     const std::size_t m = system_.particle_of.size();
     system_.x.setZero(static_cast<Eigen::Index>(m));
     if (settings_.warm_start)
-      for (std::size_t row = 0; row < m; ++row) system_.x[row] = cloud.pressure[system_.particle_of[row]];
+      for (std::size_t row = 0; row < m; ++row)
+        system_.x[row] = cloud.pressure[system_.particle_of[row]];
     system_.symmetry = symmetry_;
     std::visit(
         [&](const auto& constraint, const auto& density) {
-          auto source = [&](std::size_t i) { return constraint.source(dt, n_[i], ref_.n0[i], div_[i]); };
-          auto factor = [&](std::size_t i, std::size_t j) { return density.factor(cloud.density, i, j); };
-          assemble_ppe(cloud, list_, lap_coefficient_, constraint.diagonal(dt), source, factor, system_);
+          auto source = [&](std::size_t i) {
+            return constraint.source(dt, n_[i], ref_.n0[i], div_[i]);
+          };
+          auto factor = [&](std::size_t i, std::size_t j) {
+            return density.factor(cloud.density, i, j);
+          };
+          assemble_ppe(cloud, list_, lap_coefficient_, constraint.diagonal(dt), source, factor,
+                       system_);
         },
         settings_.constraint, settings_.ppe_density);
     report.unknowns = m;
@@ -174,15 +208,17 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
     }
   }
   if (!report.solve.converged && settings_.stop_on_solver_failure)
-    throw StepFault(fmt::format("step {} t = {:.6g} s: pressure solve did not converge ({} iterations, relative "
-                                "residual {:.3g}, {} unknowns, solver {})",
-                                step, time, report.solve.iterations, report.solve.relative_residual,
-                                report.unknowns, solver_->name()));
+    throw StepFault(fmt::format(
+        "step {} t = {:.6g} s: pressure solve did not converge ({} iterations, relative "
+        "residual {:.3g}, {} unknowns, solver {})",
+        step, time, report.solve.iterations, report.solve.relative_residual, report.unknowns,
+        solver_->name()));
   const bool clamp = std::visit([](const auto& p) { return p.clamp; }, settings_.negative_pressure);
   for (std::size_t i = 0; i < n; ++i) {
     const int row = system_.row_of[i];
     double p = row >= 0 ? system_.x[row] : 0.0;
-    if (clamp && p < 0.0) p = 0.0;
+    if (clamp && p < 0.0)
+      p = 0.0;
     cloud.pressure[i] = p;
   }
 }
@@ -191,25 +227,28 @@ void MpsStep::correction_phase(ParticleCloud<2>& cloud, double dt) {
   Stopwatch watch(times_.correction);
   const std::size_t n = cloud.size();
   grad_p_.assign(n, Vec<2>::Zero());
-  std::visit([&](const auto& g) { pressure_gradient(g, cloud, list_, ref_, cloud.pressure, grad_p_); },
-             settings_.operators.gradient);
+  std::visit(
+      [&](const auto& g) { pressure_gradient(g, cloud, list_, ref_, cloud.pressure, grad_p_); },
+      settings_.operators.gradient);
   for_each_particle(n, [&](std::size_t i) {
-    if (!takes_acceleration(cloud.kind[i])) return;
+    if (!takes_acceleration(cloud.kind[i]))
+      return;
     const Vec<2> du = -(dt / cloud.density[i]) * grad_p_[i];
     cloud.velocity[i] += du;
-    if (moves_with_fluid(cloud.kind[i])) cloud.position[i] += dt * du;
+    if (moves_with_fluid(cloud.kind[i]))
+      cloud.position[i] += dt * du;
   });
 }
 
 void MpsStep::check_finite(const ParticleCloud<2>& cloud, long step, double time) const {
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const char* quantity = !cloud.position[i].allFinite()   ? "position"
-                           : !cloud.velocity[i].allFinite() ? "velocity"
+    const char* quantity = !cloud.position[i].allFinite()      ? "position"
+                           : !cloud.velocity[i].allFinite()    ? "velocity"
                            : !std::isfinite(cloud.pressure[i]) ? "pressure"
                                                                : nullptr;
     if (quantity)
-      throw StepFault(fmt::format("step {} t = {:.6g} s: particle {} ({}) has a non-finite {}", step, time, i,
-                                  to_string(cloud.kind[i]), quantity));
+      throw StepFault(fmt::format("step {} t = {:.6g} s: particle {} ({}) has a non-finite {}",
+                                  step, time, i, to_string(cloud.kind[i]), quantity));
   }
 }
 
@@ -220,22 +259,28 @@ std::size_t MpsStep::remove_escaped(ParticleCloud<2>& cloud, long step, double t
   std::vector<char> gone(cloud.size(), 0);
   std::size_t count = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (cloud.kind[i] != ParticleKind::fluid) continue;
+    if (cloud.kind[i] != ParticleKind::fluid)
+      continue;
     const Vec<2>& x = cloud.position[i];
     const bool beside_walls = x.y() < t.height && x.y() > -t.wall_thickness;
     // Inside a wall: past the inner face by more than half a particle, below the top of the wall.
-    const bool in_wall = beside_walls && ((x.x() < -0.5 * l0 && x.x() > -t.wall_thickness) ||
-                                       (x.x() > t.width + 0.5 * l0 && x.x() < t.width + t.wall_thickness) ||
-                                       (x.y() < -0.5 * l0 && x.x() > -t.wall_thickness &&
-                                        x.x() < t.width + t.wall_thickness));
+    const bool in_wall =
+        beside_walls &&
+        ((x.x() < -0.5 * l0 && x.x() > -t.wall_thickness) ||
+         (x.x() > t.width + 0.5 * l0 && x.x() < t.width + t.wall_thickness) ||
+         (x.y() < -0.5 * l0 && x.x() > -t.wall_thickness && x.x() < t.width + t.wall_thickness));
     if (in_wall)
-      throw StepFault(fmt::format("step {} t = {:.6g} s: fluid particle {} passed into a wall at ({:.6g}, {:.6g})",
-                                  step, time, i, x.x(), x.y()));
-    const bool outside = x.x() < -outer || x.x() > t.width + outer || x.y() < -outer || x.y() > t.height + t.margin;
-    if (!outside) continue;
+      throw StepFault(fmt::format(
+          "step {} t = {:.6g} s: fluid particle {} passed into a wall at ({:.6g}, {:.6g})", step,
+          time, i, x.x(), x.y()));
+    const bool outside =
+        x.x() < -outer || x.x() > t.width + outer || x.y() < -outer || x.y() > t.height + t.margin;
+    if (!outside)
+      continue;
     if (std::visit([](const auto& e) { return e.fault; }, settings_.escape))
-      throw StepFault(fmt::format("step {} t = {:.6g} s: fluid particle {} left the domain at ({:.6g}, {:.6g})",
-                                  step, time, i, x.x(), x.y()));
+      throw StepFault(
+          fmt::format("step {} t = {:.6g} s: fluid particle {} left the domain at ({:.6g}, {:.6g})",
+                      step, time, i, x.x(), x.y()));
     gone[i] = 1;
     ++count;
   }

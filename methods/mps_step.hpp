@@ -1,11 +1,16 @@
-// One semi-implicit MPS step (Koshizuka & Oka 1996; method.md section 3), written once for every combination of the
-// operator policies (operators/policies.hpp), the step's own policies (step_policies.hpp) and any linear solver.
+// One semi-implicit MPS step (Koshizuka & Oka 1996; method.md section 3), written once for every
+// combination of the operator policies (operators/policies.hpp), the step's own policies
+// (step_policies.hpp) and any linear solver.
 //
-//   1. neighbour list at r^n (with a skin, refreshed at r* later: built once per step, shared by every operator)
-//   2. explicit: u* = u + dt (nu_ij-weighted lap u + g) for fluid and soil; r* = r + dt u* for fluid only
-//   3. collision (policy), free-surface test on r*, PPE assembly with the constraint as source, solve
+//   1. neighbour list at r^n (with a skin, refreshed at r* later: built once per step, shared by
+//   every operator)
+//   2. explicit: u* = u + dt (nu_ij-weighted lap u + g) for fluid and soil; r* = r + dt u* for
+//   fluid only
+//   3. collision (policy), free-surface test on r*, PPE assembly with the constraint as source,
+//   solve
 //   4. correction u = u* - (dt / rho_i) grad p, r = r* + dt (u - u*) for fluid
-//   5. soil: the hydrodynamic acceleration a_h = (u - u^n) / dt is kept for the soil integrator, which alone moves
+//   5. soil: the hydrodynamic acceleration a_h = (u - u^n) / dt is kept for the soil integrator,
+//   which alone moves
 //      soil particles (soil velocities and positions are restored here).
 // Each phase visits its own policy variant once; no template spans all axes (design.md "Policies").
 #pragma once
@@ -70,7 +75,8 @@ class MpsStep {
 public:
   MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud);
 
-  // Advances fluid by dt; soil velocities and positions are left as they were (see hydrodynamic_acceleration).
+  // Advances fluid by dt; soil velocities and positions are left as they were (see
+  // hydrodynamic_acceleration).
   StepReport advance(ParticleCloud<2>& cloud, double dt, long step_index, double time);
 
   const std::vector<Vec<2>>& hydrodynamic_acceleration() const { return a_hydro_; }
@@ -93,7 +99,8 @@ public:
 
 private:
   void explicit_phase(ParticleCloud<2>& cloud, double dt);
-  void pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step, double time);
+  void pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step,
+                      double time);
   void correction_phase(ParticleCloud<2>& cloud, double dt);
   std::size_t remove_escaped(ParticleCloud<2>& cloud, long step, double time);
   void check_finite(const ParticleCloud<2>& cloud, long step, double time) const;

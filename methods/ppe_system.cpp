@@ -2,20 +2,22 @@
 
 namespace mpslab {
 
-void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list, std::span<const char> surface,
-                         PpeSystem& system) {
+void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+                         std::span<const char> surface, PpeSystem& system) {
   const std::size_t n = cloud.size();
   system.row_of.assign(n, -1);
   system.particle_of.clear();
   for (std::size_t i = 0; i < n; ++i) {
-    if (cloud.kind[i] == ParticleKind::dummy || surface[i]) continue;
+    if (cloud.kind[i] == ParticleKind::dummy || surface[i])
+      continue;
     bool connected = false;
     for (const auto& pair : list.of(i))
       if (pair.w_lap > 0.0 && cloud.kind[pair.j] != ParticleKind::dummy) {
         connected = true;
         break;
       }
-    if (!connected) continue;
+    if (!connected)
+      continue;
     system.row_of[i] = static_cast<int>(system.particle_of.size());
     system.particle_of.push_back(static_cast<int>(i));
   }

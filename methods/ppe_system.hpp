@@ -1,12 +1,16 @@
-// The pressure Poisson equation of one step (method.md section 3), assembled in place as CSR from the stored pairs.
+// The pressure Poisson equation of one step (method.md section 3), assembled in place as CSR from
+// the stored pairs.
 //
-// For an unknown particle i (fluid, soil or wall, not on the free surface; dummy particles never are), with the
-// Laplacian row coefficient c_i, the pair density factor f_ij and the constraint source s_i:
+// For an unknown particle i (fluid, soil or wall, not on the free surface; dummy particles never
+// are), with the Laplacian row coefficient c_i, the pair density factor f_ij and the constraint
+// source s_i:
 //   c_i sum_j w_lap_ij f_ij (p_j - p_i) - (alpha / dt^2) p_i = s_i
 // is stored divided by -c_i, i.e. row i of A p = b is
-//   A_ii = sum_j w_lap_ij f_ij + alpha / (c_i dt^2),   A_ij = -w_lap_ij f_ij (j unknown),   b_i = -s_i / c_i,
-// summing over non-dummy neighbours; surface neighbours are Dirichlet p = 0 and drop out of the row. Dividing by
-// c_i changes no solution and keeps the classic matrix symmetric even where soil particles have their own c_i.
+//   A_ii = sum_j w_lap_ij f_ij + alpha / (c_i dt^2),   A_ij = -w_lap_ij f_ij (j unknown),   b_i =
+//   -s_i / c_i,
+// summing over non-dummy neighbours; surface neighbours are Dirichlet p = 0 and drop out of the
+// row. Dividing by c_i changes no solution and keeps the classic matrix symmetric even where soil
+// particles have their own c_i.
 #pragma once
 
 #include "linear_solvers/linear_solver.hpp"
@@ -23,20 +27,23 @@ namespace mpslab {
 struct PpeSystem {
   SparseMatrix A;
   Eigen::VectorXd b;
-  Eigen::VectorXd x;             // the solution (and the warm start on entry)
-  std::vector<int> row_of;       // particle -> row, -1 if not an unknown
-  std::vector<int> particle_of;  // row -> particle
+  Eigen::VectorXd x;            // the solution (and the warm start on entry)
+  std::vector<int> row_of;      // particle -> row, -1 if not an unknown
+  std::vector<int> particle_of; // row -> particle
   MatrixSymmetry symmetry = MatrixSymmetry::general;
 };
 
-// Decides the unknowns: not dummy, not on the surface, and with at least one non-dummy Laplacian neighbour.
-void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list, std::span<const char> surface,
-                         PpeSystem& system);
+// Decides the unknowns: not dummy, not on the surface, and with at least one non-dummy Laplacian
+// neighbour.
+void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+                         std::span<const char> surface, PpeSystem& system);
 
-// Fills A and b. source(i) gives s_i, diagonal the alpha / dt^2 term, factor(i, j) the pair density factor.
+// Fills A and b. source(i) gives s_i, diagonal the alpha / dt^2 term, factor(i, j) the pair density
+// factor.
 template <class Source, class Factor>
-void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list, std::span<const double> c,
-                  double diagonal, const Source& source, const Factor& factor, PpeSystem& system) {
+void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+                  std::span<const double> c, double diagonal, const Source& source,
+                  const Factor& factor, PpeSystem& system) {
   const auto& row_of = system.row_of;
   const std::size_t m = system.particle_of.size();
   auto counted = [&](const NeighbourPair<2>& pair) {
@@ -45,10 +52,12 @@ void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list, s
   std::vector<int> outer(m + 1, 0);
   for_each_particle(m, [&](std::size_t row) {
     int count = 1;
-    for (const auto& pair : list.of(system.particle_of[row])) count += counted(pair) && row_of[pair.j] >= 0;
+    for (const auto& pair : list.of(system.particle_of[row]))
+      count += counted(pair) && row_of[pair.j] >= 0;
     outer[row + 1] = count;
   });
-  for (std::size_t row = 0; row < m; ++row) outer[row + 1] += outer[row];
+  for (std::size_t row = 0; row < m; ++row)
+    outer[row + 1] += outer[row];
   SparseMatrix& A = system.A;
   A.resize(static_cast<int>(m), static_cast<int>(m));
   A.resizeNonZeros(outer[m]);
@@ -61,10 +70,12 @@ void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list, s
     std::vector<std::pair<int, double>> entries;
     double diag = diagonal / c[i];
     for (const auto& pair : list.of(i)) {
-      if (!counted(pair)) continue;
+      if (!counted(pair))
+        continue;
       const double a = pair.w_lap * factor(i, static_cast<std::size_t>(pair.j));
       diag += a;
-      if (row_of[pair.j] >= 0) entries.emplace_back(row_of[pair.j], -a);
+      if (row_of[pair.j] >= 0)
+        entries.emplace_back(row_of[pair.j], -a);
     }
     entries.emplace_back(static_cast<int>(row), diag);
     std::sort(entries.begin(), entries.end());

@@ -219,23 +219,30 @@ std::vector<SoilBodyRecord> SoilIntegrator::body_records() const {
 
 namespace mpslab {
 
-// One field list for both directions (Archive = StateWriter with const state, StateReader otherwise).
+// One field list for both directions (Archive = StateWriter with const state, StateReader
+// otherwise).
 template <class Archive, class Integrator>
 void SoilIntegrator::serialize(Archive& a, Integrator& s) {
   std::size_t n = s.bodies_.size();
   a.io(n);
-  if constexpr (!std::is_const_v<Integrator>) s.bodies_.resize(n);
+  if constexpr (!std::is_const_v<Integrator>)
+    s.bodies_.resize(n);
   for (auto& b : s.bodies_)
-    a.io(b.group, b.members, b.body_offset, b.mass, b.inertia, b.centre, b.velocity, b.angle, b.angular_velocity);
-  a.io(s.soil_.position, s.soil_.velocity, s.soil_.angular_velocity, s.soil_.diameter, s.soil_.mass, s.soil_.body);
+    a.io(b.group, b.members, b.body_offset, b.mass, b.inertia, b.centre, b.velocity, b.angle,
+         b.angular_velocity);
+  a.io(s.soil_.position, s.soil_.velocity, s.soil_.angular_velocity, s.soil_.diameter, s.soil_.mass,
+       s.soil_.body);
   a.io(s.cloud_index_);
   for (auto* loads : {&s.contact_load_, &s.hydrodynamic_load_, &s.mean_contact_load_}) {
     std::size_t m = loads->size();
     a.io(m);
-    if constexpr (!std::is_const_v<Integrator>) loads->resize(m);
-    for (auto& l : *loads) a.io(l.force, l.torque);
+    if constexpr (!std::is_const_v<Integrator>)
+      loads->resize(m);
+    for (auto& l : *loads)
+      a.io(l.force, l.torque);
   }
-  a.io(s.contact_duration_, s.dt_dem_, s.last_substep_, s.time_, s.max_overlap_, s.max_relative_overlap_);
+  a.io(s.contact_duration_, s.dt_dem_, s.last_substep_, s.time_, s.max_overlap_,
+       s.max_relative_overlap_);
   a.io(s.substeps_, s.contacts_started_);
 }
 

@@ -1,6 +1,7 @@
-// A binary archive of simulation state for checkpoints (design.md "Reliability design": a run resumes from a
-// checkpoint bit for bit). Values are copied byte for byte, so a checkpoint is read back only by the same build
-// on the same kind of machine; the file starts with a magic word and a format version.
+// A binary archive of simulation state for checkpoints (design.md "Reliability design": a run
+// resumes from a checkpoint bit for bit). Values are copied byte for byte, so a checkpoint is read
+// back only by the same build on the same kind of machine; the file starts with a magic word and a
+// format version.
 #pragma once
 
 #include "operators/vec.hpp"
@@ -17,14 +18,15 @@ namespace mpslab {
 class StateWriter {
 public:
   template <class T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void put(const T& value) {
     const auto* bytes = reinterpret_cast<const char*>(&value);
     buffer_.append(bytes, sizeof(T));
   }
   template <int D>
   void put(const Vec<D>& v) {
-    for (int k = 0; k < D; ++k) put(v[k]);
+    for (int k = 0; k < D; ++k)
+      put(v[k]);
   }
   template <class A, class B>
   void put(const std::pair<A, B>& p) {
@@ -38,9 +40,11 @@ public:
   template <class T>
   void put(const std::vector<T>& v) {
     put(v.size());
-    for (const auto& x : v) put(x);
+    for (const auto& x : v)
+      put(x);
   }
-  // io(x): the same call saves (here) and loads (StateReader), so one field list serves both directions.
+  // io(x): the same call saves (here) and loads (StateReader), so one field list serves both
+  // directions.
   template <class... T>
   void io(const T&... values) {
     (put(values), ...);
@@ -56,15 +60,17 @@ public:
   explicit StateReader(std::string bytes) : bytes_(std::move(bytes)) {}
 
   template <class T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void get(T& value) {
-    if (at_ + sizeof(T) > bytes_.size()) throw std::runtime_error("checkpoint is truncated");
+    if (at_ + sizeof(T) > bytes_.size())
+      throw std::runtime_error("checkpoint is truncated");
     std::memcpy(&value, bytes_.data() + at_, sizeof(T));
     at_ += sizeof(T);
   }
   template <int D>
   void get(Vec<D>& v) {
-    for (int k = 0; k < D; ++k) get(v[k]);
+    for (int k = 0; k < D; ++k)
+      get(v[k]);
   }
   template <class A, class B>
   void get(std::pair<A, B>& p) {
@@ -74,7 +80,8 @@ public:
   void get(std::string& s) {
     std::size_t n = 0;
     get(n);
-    if (at_ + n > bytes_.size()) throw std::runtime_error("checkpoint is truncated");
+    if (at_ + n > bytes_.size())
+      throw std::runtime_error("checkpoint is truncated");
     s.assign(bytes_.data() + at_, n);
     at_ += n;
   }
@@ -82,9 +89,11 @@ public:
   void get(std::vector<T>& v) {
     std::size_t n = 0;
     get(n);
-    if (n > bytes_.size()) throw std::runtime_error("checkpoint is corrupt (vector length)");
+    if (n > bytes_.size())
+      throw std::runtime_error("checkpoint is corrupt (vector length)");
     v.resize(n);
-    for (auto& x : v) get(x);
+    for (auto& x : v)
+      get(x);
   }
   template <class... T>
   void io(T&... values) {

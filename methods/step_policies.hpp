@@ -1,5 +1,6 @@
-// The MPS step's own policy axes (method.md section 3), one std::variant each, chosen by name like the operator
-// axes (operators/policies.hpp): constraint, collision, density in the PPE, negative pressure, escaped particles.
+// The MPS step's own policy axes (method.md section 3), one std::variant each, chosen by name like
+// the operator axes (operators/policies.hpp): constraint, collision, density in the PPE, negative
+// pressure, escaped particles.
 #pragma once
 
 #include "methods/collision.hpp"
@@ -28,7 +29,8 @@ struct KeepNegativePressure {
 // Particles leaving the domain over the open top: removed and counted, or a fault.
 struct RemoveEscaped {
   static constexpr std::string_view name = "remove";
-  static constexpr std::string_view description = "particles leaving the domain are removed and counted";
+  static constexpr std::string_view description =
+      "particles leaving the domain are removed and counted";
   static constexpr bool fault = false;
 };
 struct EscapeIsError {

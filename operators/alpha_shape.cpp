@@ -36,7 +36,8 @@ AlphaShape make_shape(std::span<const Vec<2>> points, double alpha_radius) {
 
 std::vector<char> alpha_shape_boundary(std::span<const Vec<2>> points, double alpha_radius) {
   std::vector<char> boundary(points.size(), 1);
-  if (points.size() < 3) return boundary;
+  if (points.size() < 3)
+    return boundary;
   const AlphaShape shape = make_shape(points, alpha_radius);
   for (auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v)
     boundary[v->info()] = shape.classify(v) != AlphaShape::INTERIOR;
@@ -44,11 +45,13 @@ std::vector<char> alpha_shape_boundary(std::span<const Vec<2>> points, double al
 }
 
 double alpha_shape_area(std::span<const Vec<2>> points, double alpha_radius) {
-  if (points.size() < 3) return 0.0;
+  if (points.size() < 3)
+    return 0.0;
   const AlphaShape shape = make_shape(points, alpha_radius);
   double area = 0.0;
   for (auto f = shape.finite_faces_begin(); f != shape.finite_faces_end(); ++f)
-    if (shape.classify(f) == AlphaShape::INTERIOR) area += std::abs(shape.triangle(f).area());
+    if (shape.classify(f) == AlphaShape::INTERIOR)
+      area += std::abs(shape.triangle(f).area());
   return area;
 }
 

@@ -4,6 +4,8 @@
 
 namespace mpslab {
 
-inline double weight(double r, double R) { return (r > 0.0 && r < R) ? R / r - 1.0 : 0.0; }
+inline double weight(double r, double R) {
+  return (r > 0.0 && r < R) ? R / r - 1.0 : 0.0;
+}
 
 } // namespace mpslab

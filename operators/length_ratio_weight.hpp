@@ -8,7 +8,8 @@ namespace mpslab {
 
 struct LengthRatioWeight {
   static constexpr std::string_view name = "length_ratio";
-  static constexpr std::string_view description = "w_ij = (L_j/L_i) w(r_ij, R_ij) (EMPS, seed Table 1)";
+  static constexpr std::string_view description =
+      "w_ij = (L_j/L_i) w(r_ij, R_ij) (EMPS, seed Table 1)";
   template <int D>
   static double scale(double L_i, double L_j) {
     return L_j / L_i;

@@ -1,5 +1,5 @@
-// Explicit instantiations of the neighbour-list builder for every radius x weight-scaling pair, 2D and 3D, so
-// callers compile the pair search once.
+// Explicit instantiations of the neighbour-list builder for every radius x weight-scaling pair, 2D
+// and 3D, so callers compile the pair search once.
 #include "operators/neighbour_list.hpp"
 
 #include "operators/averaged_radius.hpp"
@@ -10,10 +10,10 @@
 
 namespace mpslab {
 
-#define MPSLAB_INSTANTIATE(R, S, D)                                                                  \
-  template void build_neighbour_list<R, S, D>(const ParticleCloud<D>&, const NeighbourParams&,      \
-                                              NeighbourList<D>&);                    \
-  template void refresh_neighbour_list<R, S, D>(const ParticleCloud<D>&, const NeighbourParams&,    \
+#define MPSLAB_INSTANTIATE(R, S, D)                                                                \
+  template void build_neighbour_list<R, S, D>(const ParticleCloud<D>&, const NeighbourParams&,     \
+                                              NeighbourList<D>&);                                  \
+  template void refresh_neighbour_list<R, S, D>(const ParticleCloud<D>&, const NeighbourParams&,   \
                                                 NeighbourList<D>&);
 MPSLAB_INSTANTIATE(UniformRadius, NoWeightScaling, 2)
 MPSLAB_INSTANTIATE(UniformRadius, LengthRatioWeight, 2)

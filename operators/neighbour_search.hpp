@@ -1,10 +1,11 @@
 // Cell-list neighbour search for particles of different sizes (design.md "Performance design").
 //
-// Particles are binned into size classes (diameters within a factor of 2 share a class); each class has its own
-// uniform grid with cell size equal to the largest pair radius inside the class. A particle i scans, in the grid
-// of class c, only the cells within pair_radius(L_i, L_max(c)), so a small particle never scans cells sized for
-// the largest grain and the cost stays O(number of true neighbours). Rebuilt from scratch in O(N) every step.
-// pair_radius(L_i, L_j) must be symmetric and non-decreasing in each argument.
+// Particles are binned into size classes (diameters within a factor of 2 share a class); each class
+// has its own uniform grid with cell size equal to the largest pair radius inside the class. A
+// particle i scans, in the grid of class c, only the cells within pair_radius(L_i, L_max(c)), so a
+// small particle never scans cells sized for the largest grain and the cost stays O(number of true
+// neighbours). Rebuilt from scratch in O(N) every step. pair_radius(L_i, L_j) must be symmetric and
+// non-decreasing in each argument.
 #pragma once
 
 #include "operators/vec.hpp"
@@ -25,7 +26,8 @@ namespace mpslab {
 template <int D, class PairRadius>
 class CellGridSearch {
 public:
-  CellGridSearch(std::span<const Vec<D>> position, std::span<const double> diameter, PairRadius pair_radius)
+  CellGridSearch(std::span<const Vec<D>> position, std::span<const double> diameter,
+                 PairRadius pair_radius)
       : position_(position), diameter_(diameter), pair_radius_(pair_radius) {
     build_classes();
   }
@@ -42,8 +44,10 @@ public:
       std::array<long, D> lo, hi;
       for (int k = 0; k < D; ++k) {
         lo[k] = std::max(0L, static_cast<long>(std::floor((xi[k] - reach - c.origin[k]) / c.cell)));
-        hi[k] = std::min(c.dims[k] - 1, static_cast<long>(std::floor((xi[k] + reach - c.origin[k]) / c.cell)));
-        if (lo[k] > hi[k]) goto next_class;
+        hi[k] = std::min(c.dims[k] - 1,
+                         static_cast<long>(std::floor((xi[k] + reach - c.origin[k]) / c.cell)));
+        if (lo[k] > hi[k])
+          goto next_class;
       }
       {
         std::array<long, D> cell = lo;
@@ -51,17 +55,21 @@ public:
           const std::size_t id = c.linear(cell);
           for (std::size_t s = c.start[id]; s < c.start[id + 1]; ++s) {
             const std::size_t j = c.sorted[s];
-            if (j == i) continue;
+            if (j == i)
+              continue;
             const Vec<D> r = position_[j] - xi;
             const double dist = r.norm();
-            if (dist > 0.0 && dist < pair_radius_(Li, diameter_[j])) f(j, r, dist);
+            if (dist > 0.0 && dist < pair_radius_(Li, diameter_[j]))
+              f(j, r, dist);
           }
           int k = 0;
           for (; k < D; ++k) {
-            if (++cell[k] <= hi[k]) break;
+            if (++cell[k] <= hi[k])
+              break;
             cell[k] = lo[k];
           }
-          if (k == D) break;
+          if (k == D)
+            break;
         }
       }
     next_class:;
@@ -69,17 +77,19 @@ public:
   }
 
   // Builds a CSR list: offset[i]..offset[i+1] index the pairs of particle i, each made by
-  // make(i, j, r_ij, |r_ij|). Parallel over i (OpenMP, static schedule) and independent of the thread count.
+  // make(i, j, r_ij, |r_ij|). Parallel over i (OpenMP, static schedule) and independent of the
+  // thread count.
   template <class Pair, class Make>
-  void for_each_particle_pairs(std::vector<std::size_t>& offset, std::vector<Pair>& pairs, Make&& make) const {
+  void for_each_particle_pairs(std::vector<std::size_t>& offset, std::vector<Pair>& pairs,
+                               Make&& make) const {
     const std::size_t n = position_.size();
     offset.assign(n + 1, 0);
     const int threads = omp_get_max_threads();
     std::vector<std::vector<Pair>*> local(threads);
 #pragma omp parallel num_threads(threads)
     {
-      // Each thread's buffer outlives the call (OpenMP keeps its threads), so a step does not page in fresh
-      // memory for its pairs.
+      // Each thread's buffer outlives the call (OpenMP keeps its threads), so a step does not page
+      // in fresh memory for its pairs.
       static thread_local std::vector<Pair> mine;
       mine.clear();
       local[omp_get_thread_num()] = &mine;
@@ -112,20 +122,24 @@ private:
     std::vector<std::size_t> sorted; // particle indices ordered by cell, then by index
     std::size_t linear(const std::array<long, D>& cell_index) const {
       std::size_t id = 0;
-      for (int k = D - 1; k >= 0; --k) id = id * dims[k] + cell_index[k];
+      for (int k = D - 1; k >= 0; --k)
+        id = id * dims[k] + cell_index[k];
       return id;
     }
   };
 
   void build_classes() {
     const std::size_t n = position_.size();
-    if (n == 0) return;
+    if (n == 0)
+      return;
     std::vector<double> sizes(diameter_.begin(), diameter_.end());
     std::sort(sizes.begin(), sizes.end());
-    // Class lower bounds: a new class starts where the diameter exceeds twice the current class minimum.
+    // Class lower bounds: a new class starts where the diameter exceeds twice the current class
+    // minimum.
     std::vector<double> lower{sizes.front()};
     for (double L : sizes)
-      if (L > 2.0 * lower.back()) lower.push_back(L);
+      if (L > 2.0 * lower.back())
+        lower.push_back(L);
     std::vector<std::vector<std::size_t>> members(lower.size());
     for (std::size_t i = 0; i < n; ++i) {
       const auto c = std::upper_bound(lower.begin(), lower.end(), diameter_[i]) - lower.begin() - 1;
@@ -142,15 +156,19 @@ private:
       if (!lo.allFinite() || !hi.allFinite())
         throw std::invalid_argument("neighbour search: non-finite particle position");
       c.cell = pair_radius_(c.max_diameter, c.max_diameter);
-      if (!(c.cell > 0.0)) throw std::invalid_argument("neighbour search: pair radius must be positive");
-      // A cloud spread far apart (an escaped particle) must not make a huge dense grid: coarsen the cells.
+      if (!(c.cell > 0.0))
+        throw std::invalid_argument("neighbour search: pair radius must be positive");
+      // A cloud spread far apart (an escaped particle) must not make a huge dense grid: coarsen the
+      // cells.
       auto cells_for = [&](double h) {
         double total = 1.0;
-        for (int k = 0; k < D; ++k) total *= std::floor((hi[k] - lo[k]) / h) + 1.0;
+        for (int k = 0; k < D; ++k)
+          total *= std::floor((hi[k] - lo[k]) / h) + 1.0;
         return total;
       };
       const double cap = 4.0 * static_cast<double>(m.size()) + 1024.0;
-      while (cells_for(c.cell) > cap) c.cell *= 2.0;
+      while (cells_for(c.cell) > cap)
+        c.cell *= 2.0;
       c.origin = lo;
       std::size_t total = 1;
       for (int k = 0; k < D; ++k) {
@@ -162,14 +180,16 @@ private:
       for (std::size_t s = 0; s < m.size(); ++s) {
         std::array<long, D> idx;
         for (int k = 0; k < D; ++k)
-          idx[k] = std::min(c.dims[k] - 1, static_cast<long>(std::floor((position_[m[s]][k] - lo[k]) / c.cell)));
+          idx[k] = std::min(c.dims[k] - 1,
+                            static_cast<long>(std::floor((position_[m[s]][k] - lo[k]) / c.cell)));
         cell_of[s] = c.linear(idx);
         ++c.start[cell_of[s] + 1];
       }
       std::partial_sum(c.start.begin(), c.start.end(), c.start.begin());
       c.sorted.resize(m.size());
       std::vector<std::size_t> fill(c.start.begin(), c.start.end() - 1);
-      for (std::size_t s = 0; s < m.size(); ++s) c.sorted[fill[cell_of[s]]++] = m[s];
+      for (std::size_t s = 0; s < m.size(); ++s)
+        c.sorted[fill[cell_of[s]]++] = m[s];
       classes_.push_back(std::move(c));
     }
   }

@@ -1,8 +1,9 @@
 // Structure-of-arrays particle storage (method.md section 1).
 //
-// Every particle has a kind, a diameter L_i, a density rho_i, position, velocity and pressure; soil particles
-// also carry an angular velocity and an optional rigid-group id (-1 = a free grain). The volume a particle stands
-// for is V_i = L_i^d and its mass m_i = rho_i V_i (a choice of method.md, per unit depth in 2D).
+// Every particle has a kind, a diameter L_i, a density rho_i, position, velocity and pressure; soil
+// particles also carry an angular velocity and an optional rigid-group id (-1 = a free grain). The
+// volume a particle stands for is V_i = L_i^d and its mass m_i = rho_i V_i (a choice of method.md,
+// per unit depth in 2D).
 #pragma once
 
 #include "operators/vec.hpp"
@@ -20,19 +21,27 @@ enum class ParticleKind : std::uint8_t { fluid = 0, soil = 1, wall = 2, dummy = 
 
 constexpr std::string_view to_string(ParticleKind kind) {
   switch (kind) {
-  case ParticleKind::fluid: return "fluid";
-  case ParticleKind::soil: return "soil";
-  case ParticleKind::wall: return "wall";
-  case ParticleKind::dummy: return "dummy";
+  case ParticleKind::fluid:
+    return "fluid";
+  case ParticleKind::soil:
+    return "soil";
+  case ParticleKind::wall:
+    return "wall";
+  case ParticleKind::dummy:
+    return "dummy";
   }
   return "unknown";
 }
 
 inline std::optional<ParticleKind> parse_particle_kind(std::string_view name) {
-  if (name == "fluid") return ParticleKind::fluid;
-  if (name == "soil") return ParticleKind::soil;
-  if (name == "wall") return ParticleKind::wall;
-  if (name == "dummy") return ParticleKind::dummy;
+  if (name == "fluid")
+    return ParticleKind::fluid;
+  if (name == "soil")
+    return ParticleKind::soil;
+  if (name == "wall")
+    return ParticleKind::wall;
+  if (name == "dummy")
+    return ParticleKind::dummy;
   return std::nullopt;
 }
 
@@ -60,8 +69,10 @@ struct ParticleCloud {
     position.push_back(x);
     velocity.push_back(u);
     pressure.push_back(0.0);
-    if constexpr (D == 3) angular_velocity.push_back(Angular<D>::Zero());
-    else angular_velocity.push_back(0.0);
+    if constexpr (D == 3)
+      angular_velocity.push_back(Angular<D>::Zero());
+    else
+      angular_velocity.push_back(0.0);
     group.push_back(group_id);
     return kind.size() - 1;
   }
@@ -71,7 +82,8 @@ struct ParticleCloud {
 
   std::size_t count(ParticleKind k) const {
     std::size_t n = 0;
-    for (auto ki : kind) n += (ki == k);
+    for (auto ki : kind)
+      n += (ki == k);
     return n;
   }
 
@@ -79,7 +91,8 @@ struct ParticleCloud {
   void remove_if(const std::vector<char>& flag) {
     std::size_t out = 0;
     for (std::size_t i = 0; i < size(); ++i) {
-      if (flag[i]) continue;
+      if (flag[i])
+        continue;
       kind[out] = kind[i];
       diameter[out] = diameter[i];
       density[out] = density[i];

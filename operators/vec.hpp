@@ -23,9 +23,15 @@ template <int D>
 using Angular = typename AngularTraits<D>::type;
 
 // Out-of-plane cross product in 2D: omega x q = (-omega q_y, omega q_x).
-inline Vec<2> cross(double omega, const Vec<2>& q) { return Vec<2>(-omega * q.y(), omega * q.x()); }
+inline Vec<2> cross(double omega, const Vec<2>& q) {
+  return Vec<2>(-omega * q.y(), omega * q.x());
+}
 // z-component of a x b in 2D (torque of a force).
-inline double cross(const Vec<2>& a, const Vec<2>& b) { return a.x() * b.y() - a.y() * b.x(); }
-inline Vec<3> cross(const Vec<3>& omega, const Vec<3>& q) { return omega.cross(q); }
+inline double cross(const Vec<2>& a, const Vec<2>& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+inline Vec<3> cross(const Vec<3>& omega, const Vec<3>& q) {
+  return omega.cross(q);
+}
 
 } // namespace mpslab

@@ -1,5 +1,5 @@
-// Research variant of the EMPS size weight (method.md section 2): w_ij = (L_j / L_i)^d w(r_ij, R_ij),
-// the ratio of the volumes the two particles stand for.
+// Research variant of the EMPS size weight (method.md section 2): w_ij = (L_j / L_i)^d w(r_ij,
+// R_ij), the ratio of the volumes the two particles stand for.
 #pragma once
 
 #include <cmath>
@@ -9,12 +9,14 @@ namespace mpslab {
 
 struct VolumeRatioWeight {
   static constexpr std::string_view name = "volume_ratio";
-  static constexpr std::string_view description = "w_ij = (L_j/L_i)^d w(r_ij, R_ij) (research variant)";
+  static constexpr std::string_view description =
+      "w_ij = (L_j/L_i)^d w(r_ij, R_ij) (research variant)";
   template <int D>
   static double scale(double L_i, double L_j) {
     const double ratio = L_j / L_i;
     double s = ratio;
-    for (int k = 1; k < D; ++k) s *= ratio;
+    for (int k = 1; k < D; ++k)
+      s *= ratio;
     return s;
   }
 };

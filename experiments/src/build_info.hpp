@@ -1,4 +1,5 @@
-// What built this binary: version, git revision, compiler, build type (recorded in every summary.json).
+// What built this binary: version, git revision, compiler, build type (recorded in every
+// summary.json).
 #pragma once
 
 #include <string>

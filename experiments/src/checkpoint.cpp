@@ -47,7 +47,8 @@ void write_checkpoint(const std::string& path, const RunConfig& config, const St
 
 StateReader read_checkpoint(const std::string& path, const RunConfig& config) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::invalid_argument(fmt::format("{}: cannot read the checkpoint", path));
+  if (!file)
+    throw std::invalid_argument(fmt::format("{}: cannot read the checkpoint", path));
   std::stringstream bytes;
   bytes << file.rdbuf();
   StateReader in(bytes.str());
@@ -56,12 +57,16 @@ StateReader read_checkpoint(const std::string& path, const RunConfig& config) {
     std::uint32_t v = 0;
     std::string written_config;
     in.get(m);
-    if (m != magic) throw std::invalid_argument("not an mpslab checkpoint");
+    if (m != magic)
+      throw std::invalid_argument("not an mpslab checkpoint");
     in.get(v);
-    if (v != version) throw std::invalid_argument(fmt::format("checkpoint format {} (this build reads {})", v, version));
+    if (v != version)
+      throw std::invalid_argument(
+          fmt::format("checkpoint format {} (this build reads {})", v, version));
     in.get(written_config);
     if (written_config != to_toml(config))
-      throw std::invalid_argument("the checkpoint was written with another config than this folder's resolved.toml");
+      throw std::invalid_argument(
+          "the checkpoint was written with another config than this folder's resolved.toml");
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(fmt::format("{}: {}", path, e.what()));
   } catch (const std::invalid_argument& e) {

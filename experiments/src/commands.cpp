@@ -20,15 +20,21 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
   RunConfig config;
   try {
     if (!args.resume.empty() && (!args.config.empty() || !args.overrides.empty()))
-      throw ConfigError("--resume DIR takes the config from DIR/resolved.toml: give no config and no --set");
-    if (args.resume.empty() && args.config.empty()) throw ConfigError("expected a config file (or --resume DIR)");
-    config = load_config(args.resume.empty() ? args.config : args.resume + "/resolved.toml", args.overrides);
+      throw ConfigError(
+          "--resume DIR takes the config from DIR/resolved.toml: give no config and no --set");
+    if (args.resume.empty() && args.config.empty())
+      throw ConfigError("expected a config file (or --resume DIR)");
+    config = load_config(args.resume.empty() ? args.config : args.resume + "/resolved.toml",
+                         args.overrides);
     bool after_option = false;
     for (const auto& extra : args.extras) {
-      const bool option = extra.size() > 1 && extra[0] == '-' && !std::isdigit(static_cast<unsigned char>(extra[1]));
+      const bool option = extra.size() > 1 && extra[0] == '-' &&
+                          !std::isdigit(static_cast<unsigned char>(extra[1]));
       if (option && extra.rfind("-ppe_", 0) != 0)
-        throw ConfigError(fmt::format("unknown option '{}' (PETSc options must start with -ppe_)", extra));
-      if (!option && !after_option) throw ConfigError(fmt::format("unexpected argument '{}'", extra));
+        throw ConfigError(
+            fmt::format("unknown option '{}' (PETSc options must start with -ppe_)", extra));
+      if (!option && !after_option)
+        throw ConfigError(fmt::format("unexpected argument '{}'", extra));
       config.solver.petsc_options.push_back(extra);
       after_option = option;
     }
@@ -40,39 +46,50 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
   std::unique_ptr<PetscSession> petsc;
   if (config.solver.name.rfind("petsc", 0) == 0 || std::getenv("OMPI_COMM_WORLD_SIZE"))
     petsc = std::make_unique<PetscSession>(argc, argv);
-  std::string folder = !args.resume.empty() ? args.resume : args.out.empty() ? default_run_folder(config) : args.out;
+  std::string folder = !args.resume.empty() ? args.resume
+                       : args.out.empty()   ? default_run_folder(config)
+                                            : args.out;
   const bool writer = mpi_rank() == 0;
   if (!writer) // other ranks compute the same run for the distributed solve; only rank 0 writes
-    folder = (std::filesystem::temp_directory_path() / fmt::format("mpslab-rank{}-{}", mpi_rank(), getpid())).string();
-  // Bad input found once the folder exists (a particle file, the soil): remove the folder if this run made it.
+    folder = (std::filesystem::temp_directory_path() /
+              fmt::format("mpslab-rank{}-{}", mpi_rank(), getpid()))
+                 .string();
+  // Bad input found once the folder exists (a particle file, the soil): remove the folder if this
+  // run made it.
   std::error_code ec;
   const bool folder_existed = std::filesystem::exists(folder, ec);
   auto bad_input = [&](const std::string& message) {
-    if (!folder_existed && args.resume.empty()) std::filesystem::remove_all(folder, ec);
+    if (!folder_existed && args.resume.empty())
+      std::filesystem::remove_all(folder, ec);
     std::cerr << "error: " << message << "\n";
     return 2;
   };
   try {
     const RunOutcome outcome = run_simulation(config, folder, !args.resume.empty());
-    if (!writer) std::filesystem::remove_all(folder);
+    if (!writer)
+      std::filesystem::remove_all(folder);
     if (outcome.exit_code == 130) {
       std::cerr << outcome.message << "\n";
       return 130;
     }
     if (outcome.exit_code != 0) {
-      std::cerr << "error: run failed: " << outcome.message << "\n  last good state and summary in " << folder << "\n";
+      std::cerr << "error: run failed: " << outcome.message << "\n  last good state and summary in "
+                << folder << "\n";
       return outcome.exit_code;
     }
-    if (writer) std::cout << "run complete: " << folder << "\n";
+    if (writer)
+      std::cout << "run complete: " << folder << "\n";
     return 0;
   } catch (const ParticleFileError& e) { // names the file, line and column
     return bad_input(e.what());
   } catch (const std::invalid_argument& e) { // bad input found before the run started
     const std::string what = e.what();
-    if (what.rfind("DEM: ", 0) != 0) return bad_input(what);
+    if (what.rfind("DEM: ", 0) != 0)
+      return bad_input(what);
     // The soil checks know particle indices, not files: name where the soil came from.
     if (!config.particles.file.empty())
-      return bad_input(fmt::format("{}: {} (particles numbered from 0 in file order)", config.particles.file, what));
+      return bad_input(fmt::format("{}: {} (particles numbered from 0 in file order)",
+                                   config.particles.file, what));
     return bad_input(fmt::format("{}: [soil] and [dem]: {}", config.source_path, what));
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
@@ -83,7 +100,8 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
 int list_command(std::ostream& out) {
   for (const auto& axis : policy_catalogue()) {
     out << axis.axis << ":\n";
-    for (const auto& e : axis.entries) out << fmt::format("  {:<18} {}\n", e.name, e.description);
+    for (const auto& e : axis.entries)
+      out << fmt::format("  {:<18} {}\n", e.name, e.description);
   }
   return 0;
 }

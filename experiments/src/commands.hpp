@@ -1,5 +1,5 @@
-// The subcommands behind the command line, as plain functions (testable without CLI11). Each returns the exit
-// code: 0 success, 2 bad input (nothing runs), 3 a fault during a run.
+// The subcommands behind the command line, as plain functions (testable without CLI11). Each
+// returns the exit code: 0 success, 2 bad input (nothing runs), 3 a fault during a run.
 #pragma once
 
 #include <ostream>

@@ -1,4 +1,5 @@
-// Parsing and validation of run configs with toml++: errors name the file, line, key and what was expected.
+// Parsing and validation of run configs with toml++: errors name the file, line, key and what was
+// expected.
 #include "experiments/src/config.hpp"
 
 #include "experiments/src/config_fields.hpp"
@@ -25,7 +26,8 @@ struct Origins {
   std::map<std::string, int> lines;
 
   std::string where(const std::string& key) const {
-    if (overridden.count(key)) return fmt::format("--set {}", key);
+    if (overridden.count(key))
+      return fmt::format("--set {}", key);
     auto it = lines.find(key);
     return it == lines.end() ? file : fmt::format("{}:{}", file, it->second);
   }
@@ -35,16 +37,20 @@ struct Origins {
 };
 
 std::string describe(const Check& c) {
-  if (!c.choices.empty()) return "one of: " + fmt::format("{}", fmt::join(c.choices, ", "));
-  std::string lo = std::isinf(c.min) ? "" : fmt::format("{} {}", c.min_exclusive ? ">" : ">=", c.min);
+  if (!c.choices.empty())
+    return "one of: " + fmt::format("{}", fmt::join(c.choices, ", "));
+  std::string lo =
+      std::isinf(c.min) ? "" : fmt::format("{} {}", c.min_exclusive ? ">" : ">=", c.min);
   std::string hi = std::isinf(c.max) ? "" : fmt::format("<= {}", c.max);
-  if (lo.empty() && hi.empty()) return "any value";
+  if (lo.empty() && hi.empty())
+    return "any value";
   return lo.empty() ? hi : hi.empty() ? lo : lo + " and " + hi;
 }
 
 void check_number(const Origins& o, const std::string& key, double x, const Check& c) {
   const bool ok = std::isfinite(x) && (c.min_exclusive ? x > c.min : x >= c.min) && x <= c.max;
-  if (!ok) o.fail(key, fmt::format("expected a finite number {}, got {}", describe(c), x));
+  if (!ok)
+    o.fail(key, fmt::format("expected a finite number {}, got {}", describe(c), x));
 }
 
 // Reads one TOML node into a typed member.
@@ -55,22 +61,26 @@ struct FieldReader {
 
   void read(double& out, const Check& c) const {
     auto v = node.value<double>();
-    if (!v || node.is_boolean()) origins.fail(key, "expected a number");
+    if (!v || node.is_boolean())
+      origins.fail(key, "expected a number");
     check_number(origins, key, *v, c);
     out = *v;
   }
   void read(int& out, const Check& c) const {
-    if (!node.is_integer()) origins.fail(key, "expected an integer");
+    if (!node.is_integer())
+      origins.fail(key, "expected an integer");
     const auto v = node.as_integer()->get();
     check_number(origins, key, static_cast<double>(v), c);
     out = static_cast<int>(v);
   }
   void read(bool& out, const Check&) const {
-    if (!node.is_boolean()) origins.fail(key, "expected true or false");
+    if (!node.is_boolean())
+      origins.fail(key, "expected true or false");
     out = node.as_boolean()->get();
   }
   void read(std::string& out, const Check& c) const {
-    if (!node.is_string()) origins.fail(key, "expected a string");
+    if (!node.is_string())
+      origins.fail(key, "expected a string");
     out = node.as_string()->get();
     if (!c.choices.empty() && std::find(c.choices.begin(), c.choices.end(), out) == c.choices.end())
       origins.fail(key, fmt::format("unknown name '{}', expected {}", out, describe(c)));
@@ -78,7 +88,8 @@ struct FieldReader {
   template <class T>
   void read(std::vector<T>& out, const Check& c) const {
     const toml::array* array = node.as_array();
-    if (!array) origins.fail(key, "expected an array");
+    if (!array)
+      origins.fail(key, "expected an array");
     std::vector<T> values;
     for (const toml::node& element : *array) {
       T value{};
@@ -111,7 +122,8 @@ std::map<std::string, int> source_lines(const toml::table& root) {
     lines[std::string(section.str())] = static_cast<int>(node.source().begin.line);
     if (const toml::table* t = node.as_table())
       for (auto&& [k, v] : *t)
-        lines[std::string(section.str()) + "." + std::string(k.str())] = static_cast<int>(v.source().begin.line);
+        lines[std::string(section.str()) + "." + std::string(k.str())] =
+            static_cast<int>(v.source().begin.line);
   }
   return lines;
 }
@@ -130,9 +142,11 @@ void apply_override(toml::table& root, const std::string& assignment, Origins& o
   } catch (const toml::parse_error&) {
     parsed = toml::table{{"v", value}}; // a bare word is a string
   }
-  if (!root.contains(section)) root.insert(section, toml::table{});
+  if (!root.contains(section))
+    root.insert(section, toml::table{});
   toml::table* table = root[section].as_table();
-  if (!table) throw ConfigError(fmt::format("--set {}: '{}' is not a table", assignment, section));
+  if (!table)
+    throw ConfigError(fmt::format("--set {}: '{}' is not a table", assignment, section));
   table->insert_or_assign(key, *parsed.get("v"));
   origins.overridden.insert(section + "." + key);
 }
@@ -146,11 +160,12 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
   try {
     root = toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
-    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", source_name, e.source().begin.line,
-                                  e.description()));
+    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", source_name,
+                                  e.source().begin.line, e.description()));
   }
   origins.lines = source_lines(root);
-  for (const auto& o : overrides) apply_override(root, o, origins);
+  for (const auto& o : overrides)
+    apply_override(root, o, origins);
 
   RunConfig config;
   config.source_path = source_name;
@@ -160,27 +175,33 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
   for (auto&& [k, node] : root) {
     const std::string name(k.str());
     if (!sections.count(name))
-      origins.fail(name, fmt::format("unknown section, expected one of: {}", fmt::join(sections, ", ")));
+      origins.fail(name,
+                   fmt::format("unknown section, expected one of: {}", fmt::join(sections, ", ")));
     if (name != "probes" && name != "gravity" && !node.is_table())
       origins.fail(name, "expected a table [" + name + "]");
   }
   visit_sections(config, [&](const char* name, auto& section) {
-    if (const toml::table* t = root[name].as_table()) read_section(*t, name, section, origins);
+    if (const toml::table* t = root[name].as_table())
+      read_section(*t, name, section, origins);
   });
-  if (const toml::node* g = root.get("gravity")) FieldReader{origins, "gravity", *g}.read(config.gravity, any());
+  if (const toml::node* g = root.get("gravity"))
+    FieldReader{origins, "gravity", *g}.read(config.gravity, any());
   if (const toml::node* probes = root.get("probes")) {
     const toml::array* array = probes->as_array();
-    if (!array || !array->is_array_of_tables()) origins.fail("probes", "expected [[probes]] tables");
+    if (!array || !array->is_array_of_tables())
+      origins.fail("probes", "expected [[probes]] tables");
     for (const toml::node& p : *array) {
       ProbeConfig probe;
       Origins local = origins;
       local.lines["probes"] = static_cast<int>(p.source().begin.line);
       read_section(*p.as_table(), "probes", probe, local);
-      if (probe.name.empty()) local.fail("probes", "every probe needs a name");
+      if (probe.name.empty())
+        local.fail("probes", "every probe needs a name");
       config.probes.push_back(probe);
     }
   }
-  for (const char* required : {"geometry.tank_width", "geometry.tank_height", "particles.l0", "time.end"})
+  for (const char* required :
+       {"geometry.tank_width", "geometry.tank_height", "particles.l0", "time.end"})
     if (!origins.lines.count(required) && !origins.overridden.count(required))
       throw ConfigError(fmt::format("{}: missing required key '{}'", source_name, required));
 
@@ -190,14 +211,18 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
       *path = std::filesystem::absolute(std::filesystem::path(source_name).parent_path() / *path)
                   .lexically_normal()
                   .string();
-  // Input files must exist before anything runs (a missing front reference would be silently skipped).
+  // Input files must exist before anything runs (a missing front reference would be silently
+  // skipped).
   const std::pair<const char*, const std::string*> inputs[] = {
-      {"particles.file", &config.particles.file}, {"output.front_reference", &config.output.front_reference}};
+      {"particles.file", &config.particles.file},
+      {"output.front_reference", &config.output.front_reference}};
   for (const auto& [key, path] : inputs) {
     std::error_code ec;
-    if (path->empty() || std::filesystem::is_regular_file(*path, ec)) continue;
+    if (path->empty() || std::filesystem::is_regular_file(*path, ec))
+      continue;
     origins.fail(key, fmt::format("expected an existing file, got '{}' ({})", *path,
-                                  std::filesystem::is_directory(*path, ec) ? "a directory" : "no such file"));
+                                  std::filesystem::is_directory(*path, ec) ? "a directory"
+                                                                           : "no such file"));
   }
   validate_config(config, [&](const std::string& key, const std::string& message) {
     origins.fail(key, message);
@@ -208,10 +233,13 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
 RunConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw ConfigError(fmt::format("{}: no such config file", path));
-  if (fs::is_directory(path, ec)) throw ConfigError(fmt::format("{}: expected a config file, got a directory", path));
+  if (!fs::exists(path, ec))
+    throw ConfigError(fmt::format("{}: no such config file", path));
+  if (fs::is_directory(path, ec))
+    throw ConfigError(fmt::format("{}: expected a config file, got a directory", path));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot read the config file", path));
+  if (!in)
+    throw ConfigError(fmt::format("{}: cannot read the config file", path));
   std::stringstream buffer;
   buffer << in.rdbuf();
   if (buffer.str().find_first_not_of(" \t\r\n") == std::string::npos)
@@ -224,15 +252,21 @@ namespace {
 struct FieldWriter {
   toml::table& table;
   void operator()(const char* name, double v, const Check&) { table.insert_or_assign(name, v); }
-  void operator()(const char* name, int v, const Check&) { table.insert_or_assign(name, static_cast<int64_t>(v)); }
+  void operator()(const char* name, int v, const Check&) {
+    table.insert_or_assign(name, static_cast<int64_t>(v));
+  }
   void operator()(const char* name, bool v, const Check&) { table.insert_or_assign(name, v); }
-  void operator()(const char* name, const std::string& v, const Check&) { table.insert_or_assign(name, v); }
+  void operator()(const char* name, const std::string& v, const Check&) {
+    table.insert_or_assign(name, v);
+  }
   template <class T>
   void operator()(const char* name, const std::vector<T>& v, const Check&) {
     toml::array array;
     for (const auto& x : v) {
-      if constexpr (std::is_same_v<T, int>) array.push_back(static_cast<int64_t>(x));
-      else array.push_back(x);
+      if constexpr (std::is_same_v<T, int>)
+        array.push_back(static_cast<int64_t>(x));
+      else
+        array.push_back(x);
     }
     table.insert_or_assign(name, array);
   }
@@ -259,7 +293,8 @@ std::string to_toml(const RunConfig& config_in) {
     root.insert("probes", probes);
   }
   std::ostringstream out;
-  out << "# Effective configuration of this run (defaults included); rerun with: mpslab run resolved.toml\n";
+  out << "# Effective configuration of this run (defaults included); rerun with: mpslab run "
+         "resolved.toml\n";
   out << root << "\n";
   return out.str();
 }

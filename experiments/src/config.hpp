@@ -1,7 +1,8 @@
 // The typed configuration of one run, parsed once from TOML (SI units everywhere).
 //
-// Every section is a plain struct; its keys are listed once, in config_fields.hpp, and that one list drives
-// parsing, validation, `--set` overrides and the `resolved.toml` written into every run folder.
+// Every section is a plain struct; its keys are listed once, in config_fields.hpp, and that one
+// list drives parsing, validation, `--set` overrides and the `resolved.toml` written into every run
+// folder.
 #pragma once
 
 #include <stdexcept>
@@ -15,9 +16,11 @@ struct GeometryConfig {
   double tank_height = 0.4;
   double column_width = 0.2;
   double column_height = 0.3;
-  int wall_layers = 2;        // wall particles (pressure unknowns); 2 keeps dummies beyond re_n of the fluid
-  double wall_thickness = 0;  // wall + dummy thickness in l0; 0 = derived: covers re_lap l0
-  double domain_margin = 0.5; // particles above tank_height + margin (or outside the walls) have escaped, m
+  int wall_layers =
+      2; // wall particles (pressure unknowns); 2 keeps dummies beyond re_n of the fluid
+  double wall_thickness = 0; // wall + dummy thickness in l0; 0 = derived: covers re_lap l0
+  double domain_margin =
+      0.5; // particles above tank_height + margin (or outside the walls) have escaped, m
 };
 
 struct ParticlesConfig {
@@ -48,7 +51,7 @@ struct TimeConfig {
   bool adaptive = true;
   double courant = 0.2;
   double dt_max = 1e-3;
-  double dt = 1e-3; // the fixed step when adaptive = false
+  double dt = 1e-3;  // the fixed step when adaptive = false
   int max_steps = 0; // 0 = no limit (tests use it for short runs)
 };
 
@@ -66,14 +69,15 @@ struct PoliciesConfig {
   std::string escape = "remove";
   double re_n = 2.1;
   double re_lap = 3.1;
-  double beta = 0.97;       // number-density free surface
-  double area_c = 0.97;     // c' of the area free surface
-  double count_beta = 0.85; // neighbour-count free surface
-  double alpha_radius = 1.2; // alpha-shape free surface, in l0
-  double density_gamma = 1.0;           // relaxation of the density source (sample code 0.2)
-  double density_compressibility = 0.45e-9; // alpha in 1/Pa on the PPE diagonal (textbook sample code)
-  double mixed_gamma = 0.01;            // density term of the mixed source (public codes 0.01-0.02)
-  double mixed_compressibility = 0.0;   // alpha of the mixed source, 1/Pa
+  double beta = 0.97;         // number-density free surface
+  double area_c = 0.97;       // c' of the area free surface
+  double count_beta = 0.85;   // neighbour-count free surface
+  double alpha_radius = 1.2;  // alpha-shape free surface, in l0
+  double density_gamma = 1.0; // relaxation of the density source (sample code 0.2)
+  double density_compressibility =
+      0.45e-9;                        // alpha in 1/Pa on the PPE diagonal (textbook sample code)
+  double mixed_gamma = 0.01;          // density term of the mixed source (public codes 0.01-0.02)
+  double mixed_compressibility = 0.0; // alpha of the mixed source, 1/Pa
   double collision_restitution = 0.2;
   double collision_ratio = 0.5; // alpha_c
 };
@@ -85,7 +89,8 @@ struct SolverConfig {
   bool warm_start = true;
   std::string on_failure = "stop"; // stop | warn
   std::vector<std::string> petsc_options = {};
-  double dump_time = -1.0; // write the PPE system at the first step at or after this time (Matrix Market)
+  double dump_time =
+      -1.0; // write the PPE system at the first step at or after this time (Matrix Market)
 };
 
 struct DemConfig {
@@ -104,7 +109,7 @@ struct DemConfig {
 
 struct OutputConfig {
   double timeseries_interval = 0.01;
-  double snapshot_interval = 0.0;           // 0 = only the listed times
+  double snapshot_interval = 0.0; // 0 = only the listed times
   std::vector<double> snapshot_times = {0.0};
   bool progress = true;
   std::string front_reference = ""; // CSV "T,Z" (Martin & Moyce form), relative to the config file
@@ -141,8 +146,8 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-// Parses and validates a config file, then applies "section.key=value" overrides (values in TOML syntax; a bare
-// word is taken as a string). Throws ConfigError.
+// Parses and validates a config file, then applies "section.key=value" overrides (values in TOML
+// syntax; a bare word is taken as a string). Throws ConfigError.
 RunConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {});
 RunConfig parse_config(const std::string& text, const std::string& source_name,
                        const std::vector<std::string>& overrides = {});

@@ -1,5 +1,6 @@
-// The one list of config keys: for each section, every key with its member and its check. The same list reads a
-// TOML table (config.cpp), writes resolved.toml, and names the valid keys in error messages.
+// The one list of config keys: for each section, every key with its member and its check. The same
+// list reads a TOML table (config.cpp), writes resolved.toml, and names the valid keys in error
+// messages.
 #pragma once
 
 #include "experiments/src/config.hpp"
@@ -20,10 +21,18 @@ struct Check {
   std::vector<std::string> choices = {};
 };
 
-inline Check any() { return {}; }
-inline Check positive(double max = std::numeric_limits<double>::infinity()) { return {0.0, max, true}; }
-inline Check non_negative(double max = std::numeric_limits<double>::infinity()) { return {0.0, max, false}; }
-inline Check between(double lo, double hi) { return {lo, hi, false}; }
+inline Check any() {
+  return {};
+}
+inline Check positive(double max = std::numeric_limits<double>::infinity()) {
+  return {0.0, max, true};
+}
+inline Check non_negative(double max = std::numeric_limits<double>::infinity()) {
+  return {0.0, max, false};
+}
+inline Check between(double lo, double hi) {
+  return {lo, hi, false};
+}
 inline Check one_of(std::vector<std::string> names) {
   Check c;
   c.choices = std::move(names);
@@ -126,7 +135,8 @@ void visit_fields(DemConfig& s, Visitor&& v) {
   v("wall_restitution", s.wall_restitution, between(0.01, 1.0));
   v("wall_friction", s.wall_friction, non_negative(10.0));
   v("rolling_friction", s.rolling_friction, non_negative(10.0));
-  v("dt_fraction", s.dt_fraction, between(1e-4, DemParameters::max_dt_fraction)); // resolves the contact
+  v("dt_fraction", s.dt_fraction,
+    between(1e-4, DemParameters::max_dt_fraction)); // resolves the contact
   v("max_overlap", s.max_overlap, positive(1.0));
 }
 

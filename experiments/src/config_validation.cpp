@@ -12,43 +12,53 @@ void validate_config(const RunConfig& c, const ConfigFailure& fail) {
   const double l0 = c.particles.l0;
   if (g.column_width > g.tank_width)
     fail("geometry.column_width",
-         fmt::format("expected a column no wider than the tank ({} m), got {} m", g.tank_width, g.column_width));
+         fmt::format("expected a column no wider than the tank ({} m), got {} m", g.tank_width,
+                     g.column_width));
   if (g.column_height > g.tank_height)
-    fail("geometry.column_height", fmt::format("expected a column no higher than the tank ({} m), got {} m",
-                                               g.tank_height, g.column_height));
+    fail("geometry.column_height",
+         fmt::format("expected a column no higher than the tank ({} m), got {} m", g.tank_height,
+                     g.column_height));
   if (g.tank_width < 2 * l0 || g.tank_height < 2 * l0)
-    fail("particles.l0", fmt::format("expected l0 small against the tank ({} x {} m), got {} m", g.tank_width,
-                                     g.tank_height, l0));
+    fail("particles.l0", fmt::format("expected l0 small against the tank ({} x {} m), got {} m",
+                                     g.tank_width, g.tank_height, l0));
   if (c.particles.file.empty()) {
     const double cells = (g.tank_width / l0) * (g.tank_height / l0);
     if (cells > 5e7)
-      fail("particles.l0", fmt::format("expected at most 5e7 lattice cells in the tank, l0 = {} m gives {:.3g}",
-                                       l0, cells));
+      fail("particles.l0",
+           fmt::format("expected at most 5e7 lattice cells in the tank, l0 = {} m gives {:.3g}", l0,
+                       cells));
   }
-  if (c.time.dt_max < 1e-9) fail("time.dt_max", "expected dt_max >= 1e-9 s");
+  if (c.time.dt_max < 1e-9)
+    fail("time.dt_max", "expected dt_max >= 1e-9 s");
   const auto& s = c.soil;
   if (s.model != "none") {
-    if (s.rows.empty()) fail("soil.rows", "expected at least one row of grains");
+    if (s.rows.empty())
+      fail("soil.rows", "expected at least one row of grains");
     for (std::size_t r = 1; r < s.rows.size(); ++r)
       if (s.rows[r] > s.rows[r - 1])
         fail("soil.rows", "expected rows that do not grow upwards (a pile, bottom row first)");
     const double width = s.rows.front() * s.diameter;
     if (s.centre_x - width / 2 < 0 || s.centre_x + width / 2 > g.tank_width)
-      fail("soil.centre_x", fmt::format("expected the pile ({} m wide) inside the tank (0 to {} m), centred at {} m",
-                                        width, g.tank_width, s.centre_x));
+      fail("soil.centre_x",
+           fmt::format("expected the pile ({} m wide) inside the tank (0 to {} m), centred at {} m",
+                       width, g.tank_width, s.centre_x));
     const double height = s.diameter * (1 + (s.rows.size() - 1) * std::sqrt(3.0) / 2);
-    if (height > g.tank_height) fail("soil.rows", "expected a pile lower than the tank");
-    if (s.diameter < l0) fail("soil.diameter", fmt::format("expected a grain at least l0 = {} m across", l0));
+    if (height > g.tank_height)
+      fail("soil.rows", "expected a pile lower than the tank");
+    if (s.diameter < l0)
+      fail("soil.diameter", fmt::format("expected a grain at least l0 = {} m across", l0));
     if (s.model == "groups" && std::abs(s.diameter - 5 * s.member_diameter) > 1e-9 * s.diameter)
-      fail("soil.member_diameter",
-           fmt::format("expected a 19-member group spanning the grain: member_diameter = diameter / 5 = {} m",
-                       s.diameter / 5));
+      fail("soil.member_diameter", fmt::format("expected a 19-member group spanning the grain: "
+                                               "member_diameter = diameter / 5 = {} m",
+                                               s.diameter / 5));
   }
   for (std::size_t i = 0; i < c.probes.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (c.probes[i].name == c.probes[j].name)
-        fail("probes", fmt::format("expected unique probe names, '{}' appears twice", c.probes[i].name));
-  if (c.solver.tolerance >= 1.0) fail("solver.tolerance", "expected a relative tolerance below 1");
+        fail("probes",
+             fmt::format("expected unique probe names, '{}' appears twice", c.probes[i].name));
+  if (c.solver.tolerance >= 1.0)
+    fail("solver.tolerance", "expected a relative tolerance below 1");
 }
 
 } // namespace mpslab

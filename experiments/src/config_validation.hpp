@@ -1,5 +1,5 @@
-// Checks that involve more than one key (a column larger than the tank, a pile that does not fit, ...).
-// fail(key, message) reports the key to blame; it does not return.
+// Checks that involve more than one key (a column larger than the tank, a pile that does not fit,
+// ...). fail(key, message) reports the key to blame; it does not return.
 #pragma once
 
 #include "experiments/src/config.hpp"

@@ -17,7 +17,8 @@ double front_position(const ParticleCloud<2>& cloud, double l0) {
 double kinetic_energy(const ParticleCloud<2>& cloud, ParticleKind kind) {
   double e = 0.0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (cloud.kind[i] != kind) continue;
+    if (cloud.kind[i] != kind)
+      continue;
     const double m = cloud.mass(i);
     e += 0.5 * m * cloud.velocity[i].squaredNorm();
     if (kind == ParticleKind::soil && cloud.group[i] < 0) {
@@ -28,12 +29,15 @@ double kinetic_energy(const ParticleCloud<2>& cloud, ParticleKind kind) {
   return e;
 }
 
-double probe_pressure(const ParticleCloud<2>& cloud, const Vec<2>& point, double radius, double l0) {
+double probe_pressure(const ParticleCloud<2>& cloud, const Vec<2>& point, double radius,
+                      double l0) {
   double sum_w = 0.0, sum_wp = 0.0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (cloud.kind[i] == ParticleKind::dummy) continue;
+    if (cloud.kind[i] == ParticleKind::dummy)
+      continue;
     const double r = std::max((cloud.position[i] - point).norm(), 0.5 * l0);
-    if (r >= radius) continue;
+    if (r >= radius)
+      continue;
     const double w = radius / r - 1.0;
     sum_w += w;
     sum_wp += w * cloud.pressure[i];
@@ -44,22 +48,28 @@ double probe_pressure(const ParticleCloud<2>& cloud, const Vec<2>& point, double
 namespace {
 
 double interpolate(std::span<const double> x, std::span<const double> y, double at) {
-  if (x.empty() || at < x.front() || at > x.back()) return NAN;
+  if (x.empty() || at < x.front() || at > x.back())
+    return NAN;
   std::size_t k = 1;
-  while (k < x.size() && x[k] < at) ++k;
-  if (k == x.size()) return y.back();
+  while (k < x.size() && x[k] < at)
+    ++k;
+  if (k == x.size())
+    return y.back();
   const double s = x[k] > x[k - 1] ? (at - x[k - 1]) / (x[k] - x[k - 1]) : 0.0;
   return y[k - 1] + s * (y[k] - y[k - 1]);
 }
 
-double rms_error(std::span<const double> T, std::span<const double> Z, std::span<const double> T_ref,
-                 std::span<const double> Z_ref, double lo, double hi, double shift, int& points) {
+double rms_error(std::span<const double> T, std::span<const double> Z,
+                 std::span<const double> T_ref, std::span<const double> Z_ref, double lo, double hi,
+                 double shift, int& points) {
   double sum = 0.0;
   points = 0;
   for (std::size_t k = 0; k < T_ref.size(); ++k) {
-    if (T_ref[k] < lo - 1e-12 || T_ref[k] > hi + 1e-12) continue;
+    if (T_ref[k] < lo - 1e-12 || T_ref[k] > hi + 1e-12)
+      continue;
     const double z = interpolate(T, Z, T_ref[k] + shift);
-    if (std::isnan(z)) return NAN;
+    if (std::isnan(z))
+      return NAN;
     sum += std::pow((z - Z_ref[k]) / Z_ref[k], 2);
     ++points;
   }
@@ -68,8 +78,9 @@ double rms_error(std::span<const double> T, std::span<const double> Z, std::span
 
 } // namespace
 
-FrontComparison compare_front(std::span<const double> T, std::span<const double> Z, std::span<const double> T_ref,
-                              std::span<const double> Z_ref, double lo, double hi, double max_shift) {
+FrontComparison compare_front(std::span<const double> T, std::span<const double> Z,
+                              std::span<const double> T_ref, std::span<const double> Z_ref,
+                              double lo, double hi, double max_shift) {
   FrontComparison c;
   c.rms_rel_error = rms_error(T, Z, T_ref, Z_ref, lo, hi, 0.0, c.points);
   double best = INFINITY;
@@ -82,16 +93,19 @@ FrontComparison compare_front(std::span<const double> T, std::span<const double>
       c.best_shift = shift;
     }
   }
-  if (std::isfinite(best)) c.shifted_rms_rel_error = best;
+  if (std::isfinite(best))
+    c.shifted_rms_rel_error = best;
   return c;
 }
 
 bool read_reference_curve(const std::string& path, std::vector<double>& T, std::vector<double>& Z) {
   std::ifstream in(path);
-  if (!in) return false;
+  if (!in)
+    return false;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
+    if (line.empty() || line[0] == '#')
+      continue;
     std::stringstream s(line);
     double t, z;
     char comma;

@@ -12,10 +12,12 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   const std::string temporary = path + ".partial";
   {
     std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path));
+    if (!out)
+      throw std::runtime_error(fmt::format("{}: cannot write", path));
     out << content;
     out.flush();
-    if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
+    if (!out)
+      throw std::runtime_error(fmt::format("{}: write failed", path));
   }
   std::filesystem::rename(temporary, path);
 }
@@ -23,10 +25,11 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 namespace {
 
 template <class Get>
-void data_array(std::string& out, const char* type, const std::string& name, int components, std::size_t n,
-                Get&& get) {
-  out += fmt::format("        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">\n",
-                     type, name, components);
+void data_array(std::string& out, const char* type, const std::string& name, int components,
+                std::size_t n, Get&& get) {
+  out += fmt::format(
+      "        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">\n",
+      type, name, components);
   for (std::size_t i = 0; i < n; ++i) {
     out += "          ";
     get(out, i);
@@ -37,26 +40,33 @@ void data_array(std::string& out, const char* type, const std::string& name, int
 
 } // namespace
 
-void SnapshotWriter::write(const ParticleCloud<2>& c, double time, const std::vector<ScalarField>& extra) {
+void SnapshotWriter::write(const ParticleCloud<2>& c, double time,
+                           const std::vector<ScalarField>& extra) {
   const std::size_t n = c.size();
   const std::string file = fmt::format("{}_{:04d}.vtu", stem_, entries_.size());
   std::string out;
   out.reserve(n * 200 + 1024);
-  out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n";
-  out += fmt::format("  <UnstructuredGrid>\n    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" "
-                     "NumberOfTuples=\"1\" format=\"ascii\">{:.9g}</DataArray>\n    </FieldData>\n",
-                     time);
-  out += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n      <Points>\n", n, n);
+  out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+         "byte_order=\"LittleEndian\">\n";
+  out += fmt::format(
+      "  <UnstructuredGrid>\n    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" "
+      "NumberOfTuples=\"1\" format=\"ascii\">{:.9g}</DataArray>\n    </FieldData>\n",
+      time);
+  out +=
+      fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n      <Points>\n", n, n);
   data_array(out, "Float64", "position", 3, n, [&](std::string& s, std::size_t i) {
     s += fmt::format("{:.9g} {:.9g} 0", c.position[i].x(), c.position[i].y());
   });
   out += "      </Points>\n      <Cells>\n";
-  data_array(out, "Int64", "connectivity", 1, n, [](std::string& s, std::size_t i) { s += fmt::format("{}", i); });
-  data_array(out, "Int64", "offsets", 1, n, [](std::string& s, std::size_t i) { s += fmt::format("{}", i + 1); });
+  data_array(out, "Int64", "connectivity", 1, n,
+             [](std::string& s, std::size_t i) { s += fmt::format("{}", i); });
+  data_array(out, "Int64", "offsets", 1, n,
+             [](std::string& s, std::size_t i) { s += fmt::format("{}", i + 1); });
   data_array(out, "UInt8", "types", 1, n, [](std::string& s, std::size_t) { s += "1"; });
   out += "      </Cells>\n      <PointData>\n";
-  data_array(out, "Int32", "kind", 1, n,
-             [&](std::string& s, std::size_t i) { s += fmt::format("{}", static_cast<int>(c.kind[i])); });
+  data_array(out, "Int32", "kind", 1, n, [&](std::string& s, std::size_t i) {
+    s += fmt::format("{}", static_cast<int>(c.kind[i]));
+  });
   data_array(out, "Float64", "diameter", 1, n,
              [&](std::string& s, std::size_t i) { s += fmt::format("{:.9g}", c.diameter[i]); });
   data_array(out, "Float64", "density", 1, n,
@@ -66,9 +76,11 @@ void SnapshotWriter::write(const ParticleCloud<2>& c, double time, const std::ve
   data_array(out, "Float64", "velocity", 3, n, [&](std::string& s, std::size_t i) {
     s += fmt::format("{:.9g} {:.9g} 0", c.velocity[i].x(), c.velocity[i].y());
   });
-  data_array(out, "Float64", "angular_velocity", 1, n,
-             [&](std::string& s, std::size_t i) { s += fmt::format("{:.9g}", c.angular_velocity[i]); });
-  data_array(out, "Int32", "group", 1, n, [&](std::string& s, std::size_t i) { s += fmt::format("{}", c.group[i]); });
+  data_array(out, "Float64", "angular_velocity", 1, n, [&](std::string& s, std::size_t i) {
+    s += fmt::format("{:.9g}", c.angular_velocity[i]);
+  });
+  data_array(out, "Int32", "group", 1, n,
+             [&](std::string& s, std::size_t i) { s += fmt::format("{}", c.group[i]); });
   for (const auto& field : extra)
     data_array(out, "Float64", field.name, 1, n,
                [&](std::string& s, std::size_t i) { s += fmt::format("{:.9g}", field.values[i]); });
@@ -76,24 +88,29 @@ void SnapshotWriter::write(const ParticleCloud<2>& c, double time, const std::ve
   write_file_atomically(folder_ + "/" + file, out);
 
   entries_.emplace_back(time, file);
-  std::string pvd = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
+  std::string pvd =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
   for (const auto& [t, f] : entries_)
-    pvd += fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, f);
+    pvd +=
+        fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, f);
   pvd += "  </Collection>\n</VTKFile>\n";
   write_file_atomically(folder_ + "/" + stem_ + ".pvd", pvd);
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const std::string& path, std::vector<std::string> columns)
     : path_(path), out_(path), columns_(std::move(columns)) {
-  if (!out_) throw std::runtime_error(fmt::format("{}: cannot write", path));
+  if (!out_)
+    throw std::runtime_error(fmt::format("{}: cannot write", path));
   out_ << fmt::format("{}\n", fmt::join(columns_, ","));
 }
 
-TimeSeriesWriter::TimeSeriesWriter(const std::string& path, std::vector<std::string> columns, std::uintmax_t bytes)
+TimeSeriesWriter::TimeSeriesWriter(const std::string& path, std::vector<std::string> columns,
+                                   std::uintmax_t bytes)
     : path_(path), columns_(std::move(columns)) {
   std::filesystem::resize_file(path, bytes);
   out_.open(path, std::ios::app);
-  if (!out_) throw std::runtime_error(fmt::format("{}: cannot append", path));
+  if (!out_)
+    throw std::runtime_error(fmt::format("{}: cannot append", path));
 }
 
 std::uintmax_t TimeSeriesWriter::bytes_written() {
@@ -104,7 +121,8 @@ std::uintmax_t TimeSeriesWriter::bytes_written() {
 void TimeSeriesWriter::write(const std::vector<double>& values) {
   std::string line;
   for (std::size_t k = 0; k < values.size(); ++k) {
-    if (k) line += ',';
+    if (k)
+      line += ',';
     line += std::isnan(values[k]) ? std::string("nan") : fmt::format("{:.10g}", values[k]);
   }
   out_ << line << '\n';

@@ -1,5 +1,6 @@
-// Run-folder writers: atomic file writes (temp name, then rename: a partial file never looks complete), VTK XML
-// snapshots (.vtu, one .pvd series that ParaView opens), and the time-series CSV.
+// Run-folder writers: atomic file writes (temp name, then rename: a partial file never looks
+// complete), VTK XML snapshots (.vtu, one .pvd series that ParaView opens), and the time-series
+// CSV.
 #pragma once
 
 #include "operators/particle_cloud.hpp"
@@ -19,14 +20,19 @@ struct ScalarField {
   std::vector<double> values;
 };
 
-// Writes <folder>/<stem>_<index>.vtu with every particle field plus `extra` scalars, and rewrites the .pvd series.
+// Writes <folder>/<stem>_<index>.vtu with every particle field plus `extra` scalars, and rewrites
+// the .pvd series.
 class SnapshotWriter {
 public:
-  SnapshotWriter(std::string folder, std::string stem) : folder_(std::move(folder)), stem_(std::move(stem)) {}
-  void write(const ParticleCloud<2>& cloud, double time, const std::vector<ScalarField>& extra = {});
+  SnapshotWriter(std::string folder, std::string stem)
+      : folder_(std::move(folder)), stem_(std::move(stem)) {}
+  void write(const ParticleCloud<2>& cloud, double time,
+             const std::vector<ScalarField>& extra = {});
   std::size_t count() const { return entries_.size(); }
   const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
-  void restore(std::vector<std::pair<double, std::string>> entries) { entries_ = std::move(entries); }
+  void restore(std::vector<std::pair<double, std::string>> entries) {
+    entries_ = std::move(entries);
+  }
 
 private:
   std::string folder_, stem_;

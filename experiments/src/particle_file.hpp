@@ -1,10 +1,11 @@
-// Particle files: a run can start from a CSV cloud instead of the builders (design.md "Config, runs, outputs").
+// Particle files: a run can start from a CSV cloud instead of the builders (design.md "Config,
+// runs, outputs").
 //
 //   kind,diameter,density,x,y,u,v,group
 //   fluid,0.005,1000,0.0025,0.0025,0,0,-1
 //
-// kind is fluid, soil, wall or dummy; SI units; group is -1 for none. Every row is validated: a bad row is an error
-// naming the file, line and column, and nothing runs.
+// kind is fluid, soil, wall or dummy; SI units; group is -1 for none. Every row is validated: a bad
+// row is an error naming the file, line and column, and nothing runs.
 #pragma once
 
 #include "operators/particle_cloud.hpp"
@@ -21,7 +22,8 @@ public:
 };
 
 ParticleCloud<2> read_particle_file(const std::string& path);
-// The same from a stream; `name` stands for the file in messages (the fuzzing harness reads from memory).
+// The same from a stream; `name` stands for the file in messages (the fuzzing harness reads from
+// memory).
 ParticleCloud<2> read_particle_file(std::istream& in, const std::string& name);
 void write_particle_file(const std::string& path, const ParticleCloud<2>& cloud);
 

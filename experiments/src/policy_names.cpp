@@ -21,7 +21,8 @@ std::vector<CatalogueAxis> policy_catalogue() {
   std::vector<CatalogueAxis> axes;
   for (const auto& axis : operator_policy_axes()) {
     CatalogueAxis a{std::string(axis.axis), {}};
-    for (const auto& info : axis.policies) a.entries.push_back({std::string(info.name), std::string(info.description)});
+    for (const auto& info : axis.policies)
+      a.entries.push_back({std::string(info.name), std::string(info.description)});
     axes.push_back(std::move(a));
   }
   axes.push_back(axis_of<ConstraintPolicy>("constraint"));
@@ -41,7 +42,8 @@ std::vector<std::string> policy_names(std::string_view axis) {
   for (const auto& a : policy_catalogue())
     if (a.axis == axis) {
       std::vector<std::string> names;
-      for (const auto& e : a.entries) names.push_back(e.name);
+      for (const auto& e : a.entries)
+        names.push_back(e.name);
       return names;
     }
   return {};

@@ -1,6 +1,7 @@
-// The names a config may give for each policy axis and for the linear solver, with one-line descriptions
-// (`mpslab list`). Operator axes come from the operators' variants, step axes from the MPS step's, solvers from
-// the solver registry: nothing is listed here that cannot run.
+// The names a config may give for each policy axis and for the linear solver, with one-line
+// descriptions
+// (`mpslab list`). Operator axes come from the operators' variants, step axes from the MPS step's,
+// solvers from the solver registry: nothing is listed here that cannot run.
 #pragma once
 
 #include <string>

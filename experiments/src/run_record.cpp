@@ -10,23 +10,27 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <omp.h>
-#include <set>
 #include <filesystem>
 #include <iostream>
+#include <omp.h>
+#include <set>
 
 namespace mpslab {
 namespace {
 
-nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+nlohmann::json number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
 
 } // namespace
 
 RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) : config_(config) {
   std::set<int> groups;
   for (std::size_t i = 0; i < initial.size(); ++i) {
-    if (initial.group[i] >= 0) groups.insert(initial.group[i]);
-    if (initial.kind[i] == ParticleKind::fluid) initial_top_ = std::max(initial_top_, initial.position[i].y());
+    if (initial.group[i] >= 0)
+      groups.insert(initial.group[i]);
+    if (initial.kind[i] == ParticleKind::fluid)
+      initial_top_ = std::max(initial_top_, initial.position[i].y());
   }
   summary_["config"] = config.name;
   summary_["counts"] = {{"fluid", initial.count(ParticleKind::fluid)},
@@ -36,18 +40,29 @@ RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) :
                         {"groups", groups.size()},
                         {"total", initial.size()}};
   const BuildInfo b = build_info();
-  summary_["build"] = {{"version", b.version}, {"git_revision", b.git_revision}, {"compiler", b.compiler},
+  summary_["build"] = {{"version", b.version},
+                       {"git_revision", b.git_revision},
+                       {"compiler", b.compiler},
                        {"build_type", b.build_type}};
   const auto& p = config.policies;
-  summary_["policies"] = {{"radius", p.radius},         {"weight", p.weight},         {"gradient", p.gradient},
-                          {"divergence", p.divergence}, {"laplacian", p.laplacian},   {"free_surface", p.free_surface},
-                          {"constraint", p.constraint}, {"collision", p.collision},   {"ppe_density", p.ppe_density},
-                          {"negative_pressure", p.negative_pressure}, {"re_n", p.re_n}, {"re_lap", p.re_lap}};
+  summary_["policies"] = {{"radius", p.radius},
+                          {"weight", p.weight},
+                          {"gradient", p.gradient},
+                          {"divergence", p.divergence},
+                          {"laplacian", p.laplacian},
+                          {"free_surface", p.free_surface},
+                          {"constraint", p.constraint},
+                          {"collision", p.collision},
+                          {"ppe_density", p.ppe_density},
+                          {"negative_pressure", p.negative_pressure},
+                          {"re_n", p.re_n},
+                          {"re_lap", p.re_lap}};
 }
 
 void RunRecord::describe_solver(const MpsStep& step) {
   summary_["ppe"]["solver"] = config_.solver.name;
-  summary_["ppe"]["symmetry"] = step.symmetry() == MatrixSymmetry::symmetric ? "symmetric" : "general";
+  summary_["ppe"]["symmetry"] =
+      step.symmetry() == MatrixSymmetry::symmetric ? "symmetric" : "general";
 }
 
 void RunRecord::add_step(const StepReport& r, double dt) {
@@ -63,7 +78,8 @@ void RunRecord::add_step(const StepReport& r, double dt) {
 }
 
 void RunRecord::warn(const std::string& message) {
-  if (warnings_++ < 20) std::cerr << "warning: " << message << "\n";
+  if (warnings_++ < 20)
+    std::cerr << "warning: " << message << "\n";
 }
 
 void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil,
@@ -74,13 +90,19 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
   summary_["wall_time_s"] = t.wall_time_s;
   summary_["dt"] = {{"min", number(steps_ ? dt_min_ : NAN)}, {"max", number(dt_max_)}};
   const PhaseTimes& ph = step.times();
-  summary_["timing"] = {{"neighbours", ph.neighbours},   {"explicit", ph.explicit_step},
-                        {"collision", ph.collision},     {"assembly", ph.assembly},
-                        {"solve", ph.solve},             {"correction", ph.correction},
-                        {"dem", soil.dem_seconds()},     {"output", t.output_s},
-                        {"step_loop", t.step_loop_s},
-                        {"us_per_particle_step", number(t.particle_steps > 0 ? 1e6 * t.step_loop_s / t.particle_steps : NAN)},
-                        {"threads", omp_get_max_threads()}};
+  summary_["timing"] = {
+      {"neighbours", ph.neighbours},
+      {"explicit", ph.explicit_step},
+      {"collision", ph.collision},
+      {"assembly", ph.assembly},
+      {"solve", ph.solve},
+      {"correction", ph.correction},
+      {"dem", soil.dem_seconds()},
+      {"output", t.output_s},
+      {"step_loop", t.step_loop_s},
+      {"us_per_particle_step",
+       number(t.particle_steps > 0 ? 1e6 * t.step_loop_s / t.particle_steps : NAN)},
+      {"threads", omp_get_max_threads()}};
   auto& ppe = summary_["ppe"];
   ppe["iterations_mean"] = number(steps_ ? static_cast<double>(iterations_) / steps_ : NAN);
   ppe["iterations_max"] = max_iterations_;
@@ -93,10 +115,12 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
   soil_metrics(soil);
 }
 
-void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step, const RunTotals& totals) {
+void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step,
+                           const RunTotals& totals) {
   auto& v = summary_["validation"];
   const double l0 = config_.particles.l0;
-  // Volume drift: mean n/n0 - 1 over interior fluid of the last step, and the alpha-shape area of the fluid.
+  // Volume drift: mean n/n0 - 1 over interior fluid of the last step, and the alpha-shape area of
+  // the fluid.
   double drift = 0.0;
   long interior = 0;
   const auto& n = step.number_density();
@@ -109,15 +133,18 @@ void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step, c
   v["volume_drift"] = number(interior ? drift / interior : NAN);
   std::vector<Vec<2>> fluid;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.kind[i] == ParticleKind::fluid) fluid.push_back(cloud.position[i]);
+    if (cloud.kind[i] == ParticleKind::fluid)
+      fluid.push_back(cloud.position[i]);
   const double area = alpha_shape_area(fluid, config_.policies.alpha_radius * l0);
-  v["area_drift"] = number(totals.initial_fluid_area > 0 ? area / totals.initial_fluid_area - 1.0 : NAN);
+  v["area_drift"] =
+      number(totals.initial_fluid_area > 0 ? area / totals.initial_fluid_area - 1.0 : NAN);
 
   // Front against a reference curve (Martin & Moyce form: Z = x / a, T = t sqrt(2 g / a)).
   const double a = config_.geometry.column_width;
   if (!config_.output.front_reference.empty() && a > 0) {
     std::filesystem::path ref = config_.output.front_reference;
-    if (ref.is_relative()) ref = std::filesystem::path(config_.source_path).parent_path() / ref;
+    if (ref.is_relative())
+      ref = std::filesystem::path(config_.source_path).parent_path() / ref;
     std::vector<double> T_ref, Z_ref, T, Z;
     if (read_reference_curve(ref.string(), T_ref, Z_ref)) {
       for (const auto& row : rows_)
@@ -134,10 +161,13 @@ void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step, c
       v["martin_moyce_error"] = "cannot read " + ref.string();
     }
   }
-  // Hydrostatic tank: the first probe, time-averaged over the last window, against rho g (H_eff - y).
-  if (!config_.probes.empty() && config_.geometry.column_width >= config_.geometry.tank_width - 1e-9) {
+  // Hydrostatic tank: the first probe, time-averaged over the last window, against rho g (H_eff -
+  // y).
+  if (!config_.probes.empty() &&
+      config_.geometry.column_width >= config_.geometry.tank_width - 1e-9) {
     const auto& probe = config_.probes.front();
-    const double expected = config_.fluid.density * config_.gravity * (initial_top_ + 0.5 * l0 - probe.y);
+    const double expected =
+        config_.fluid.density * config_.gravity * (initial_top_ + 0.5 * l0 - probe.y);
     const double from = totals.simulated_time - config_.output.hydrostatic_window;
     double sum = 0, sum2 = 0, energy = 0;
     long count = 0;
@@ -161,7 +191,8 @@ void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step, c
 }
 
 void RunRecord::soil_metrics(const SoilCoupling& soil) {
-  if (!soil.active()) return;
+  if (!soil.active())
+    return;
   std::vector<double> t, e;
   for (const auto& row : rows_) {
     t.push_back(row[0]);
@@ -184,8 +215,10 @@ void RunRecord::soil_metrics(const SoilCoupling& soil) {
 void RunRecord::save(StateWriter& out) const {
   out.put(summary_.dump());
   out.put(rows_);
-  for (long x : {iterations_, max_iterations_, not_converged_, rebuilds_, steps_}) out.put(x);
-  for (double x : {initial_top_, max_residual_, unknowns_, dt_min_, dt_max_}) out.put(x);
+  for (long x : {iterations_, max_iterations_, not_converged_, rebuilds_, steps_})
+    out.put(x);
+  for (double x : {initial_top_, max_residual_, unknowns_, dt_min_, dt_max_})
+    out.put(x);
   out.put(warnings_);
 }
 
@@ -194,14 +227,18 @@ void RunRecord::load(StateReader& in) {
   in.get(summary);
   summary_ = nlohmann::json::parse(summary);
   in.get(rows_);
-  for (long* x : {&iterations_, &max_iterations_, &not_converged_, &rebuilds_, &steps_}) in.get(*x);
-  for (double* x : {&initial_top_, &max_residual_, &unknowns_, &dt_min_, &dt_max_}) in.get(*x);
+  for (long* x : {&iterations_, &max_iterations_, &not_converged_, &rebuilds_, &steps_})
+    in.get(*x);
+  for (double* x : {&initial_top_, &max_residual_, &unknowns_, &dt_min_, &dt_max_})
+    in.get(*x);
   in.get(warnings_);
 }
 
-void RunRecord::write_summary(const std::string& path, const std::string& status, const std::string& reason) {
+void RunRecord::write_summary(const std::string& path, const std::string& status,
+                              const std::string& reason) {
   summary_["status"] = status;
-  if (!reason.empty()) summary_["reason"] = reason;
+  if (!reason.empty())
+    summary_["reason"] = reason;
   write_file_atomically(path, summary_.dump(2) + "\n");
 }
 

@@ -1,6 +1,7 @@
-// What a run records for its summary.json: counts, per-step solver figures, the time series it wrote, timings,
-// and the validation metrics computed from them (Martin & Moyce front, hydrostatic probe, volume drift, soil
-// settling). Written atomically at the end, with "status" completed or failed.
+// What a run records for its summary.json: counts, per-step solver figures, the time series it
+// wrote, timings, and the validation metrics computed from them (Martin & Moyce front, hydrostatic
+// probe, volume drift, soil settling). Written atomically at the end, with "status" completed or
+// failed.
 #pragma once
 
 #include "experiments/src/config.hpp"
@@ -34,7 +35,8 @@ public:
   void add_step(const StepReport& report, double dt);
   void add_row(const std::vector<double>& row) { rows_.push_back(row); }
   void warn(const std::string& message);
-  void finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil, const RunTotals& totals);
+  void finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil,
+              const RunTotals& totals);
   void write_summary(const std::string& path, const std::string& status, const std::string& reason);
   const nlohmann::json& summary() const { return summary_; }
   void save(StateWriter& out) const;
@@ -46,7 +48,8 @@ private:
 
   RunConfig config_;
   nlohmann::json summary_;
-  std::vector<std::vector<double>> rows_; // t, dt, front_x, fluid KE, soil KE, ... as in timeseries.csv
+  std::vector<std::vector<double>>
+      rows_; // t, dt, front_x, fluid KE, soil KE, ... as in timeseries.csv
   double initial_top_ = 0.0;
   long iterations_ = 0, max_iterations_ = 0, not_converged_ = 0, rebuilds_ = 0, steps_ = 0;
   double max_residual_ = 0.0, unknowns_ = 0.0, dt_min_ = 1e300, dt_max_ = 0.0;

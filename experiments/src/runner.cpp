@@ -16,22 +16,25 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <csignal>
-#include <optional>
 #include <cmath>
+#include <csignal>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 
 namespace mpslab {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 std::vector<Vec<2>> fluid_positions(const ParticleCloud<2>& cloud) {
   std::vector<Vec<2>> x;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.kind[i] == ParticleKind::fluid) x.push_back(cloud.position[i]);
+    if (cloud.kind[i] == ParticleKind::fluid)
+      x.push_back(cloud.position[i]);
   return x;
 }
 
@@ -42,13 +45,16 @@ void make_folder(const std::string& folder) {
   if (ec || !fs::is_directory(folder))
     throw std::invalid_argument(fmt::format("{}: cannot create the run folder ({})", folder,
                                             ec ? ec.message() : "a file is in the way"));
-  fs::remove(fs::path(folder) / "summary.json", ec); // an old summary would make this run look complete
+  fs::remove(fs::path(folder) / "summary.json",
+             ec); // an old summary would make this run look complete
 }
 
 } // namespace
 
 volatile std::sig_atomic_t stop_requested = 0;
-extern "C" void request_stop(int) { stop_requested = 1; }
+extern "C" void request_stop(int) {
+  stop_requested = 1;
+}
 
 // What the step loop carries from one step to the next (all of it goes into a checkpoint).
 struct LoopState {
@@ -62,11 +68,12 @@ struct LoopState {
   bool dumped = false; // the PPE system was written (solver.dump_time)
 };
 
-// The loop state and the last step's figures (the next time-series row shows them), saved and loaded alike.
+// The loop state and the last step's figures (the next time-series row shows them), saved and
+// loaded alike.
 template <class Archive, class Loop, class Report>
 void loop_fields(Archive& a, Loop& loop, Report& last) {
-  a.io(loop.t, loop.steps, loop.next_row, loop.next_snapshot, loop.escaped, loop.particle_steps, loop.initial_area,
-       loop.dumped);
+  a.io(loop.t, loop.steps, loop.next_row, loop.next_snapshot, loop.escaped, loop.particle_steps,
+       loop.initial_area, loop.dumped);
   a.io(last.solve.iterations, last.solve.relative_residual, last.unknowns, last.surface);
 }
 
@@ -97,26 +104,38 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
   RunRecord record(config, cloud);
   const double wall_thickness = wall_layer_count(config.geometry, config.policies.re_lap) * l0;
   const MpsSettings settings = mps_settings(config, wall_thickness);
-  SoilCoupling soil(config, cloud, record, folder, resume); // validates the soil and settles the dry pile
+  SoilCoupling soil(config, cloud, record, folder,
+                    resume); // validates the soil and settles the dry pile
   MpsStep step(settings, cloud);
   record.describe_solver(step);
 
-  std::vector<std::string> columns{"t",           "dt", "front_x", "fluid_kinetic_energy", "soil_kinetic_energy",
-                                   "ppe_iterations", "ppe_residual", "ppe_unknowns", "surface_particles",
-                                   "fluid_particles", "escaped"};
-  for (const auto& p : config.probes) columns.push_back("p_" + p.name);
+  std::vector<std::string> columns{"t",
+                                   "dt",
+                                   "front_x",
+                                   "fluid_kinetic_energy",
+                                   "soil_kinetic_energy",
+                                   "ppe_iterations",
+                                   "ppe_residual",
+                                   "ppe_unknowns",
+                                   "surface_particles",
+                                   "fluid_particles",
+                                   "escaped"};
+  for (const auto& p : config.probes)
+    columns.push_back("p_" + p.name);
   std::optional<StateReader> checkpoint;
   std::uintmax_t series_bytes = 0;
   if (resume) {
     checkpoint.emplace(read_checkpoint(folder + "/checkpoint.bin", config));
     checkpoint->get(series_bytes);
   }
-  TimeSeriesWriter series = resume ? TimeSeriesWriter(folder + "/timeseries.csv", columns, series_bytes)
-                                   : TimeSeriesWriter(folder + "/timeseries.csv", columns);
+  TimeSeriesWriter series =
+      resume ? TimeSeriesWriter(folder + "/timeseries.csv", columns, series_bytes)
+             : TimeSeriesWriter(folder + "/timeseries.csv", columns);
   SnapshotWriter snapshots(folder, "snapshot");
   std::vector<double> snapshot_times = config.output.snapshot_times;
   if (config.output.snapshot_interval > 0)
-    for (double t = 0; t <= config.time.end + 1e-12; t += config.output.snapshot_interval) snapshot_times.push_back(t);
+    for (double t = 0; t <= config.time.end + 1e-12; t += config.output.snapshot_interval)
+      snapshot_times.push_back(t);
   std::sort(snapshot_times.begin(), snapshot_times.end());
   snapshot_times.erase(std::unique(snapshot_times.begin(), snapshot_times.end(),
                                    [](double a, double b) { return std::abs(a - b) < 1e-12; }),
@@ -147,9 +166,11 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
   };
   auto due_snapshots = [&](double t) {
     const auto t0 = Clock::now();
-    while (loop.next_snapshot < snapshot_times.size() && snapshot_times[loop.next_snapshot] <= t + 1e-9) {
+    while (loop.next_snapshot < snapshot_times.size() &&
+           snapshot_times[loop.next_snapshot] <= t + 1e-9) {
       std::vector<double> surface(cloud.size(), NAN); // NaN before the first free-surface test
-      if (step.surface().size() == cloud.size()) surface.assign(step.surface().begin(), step.surface().end());
+      if (step.surface().size() == cloud.size())
+        surface.assign(step.surface().begin(), step.surface().end());
       snapshots.write(cloud, t, {{"free_surface", surface}});
       ++loop.next_snapshot;
     }
@@ -158,7 +179,8 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
 
   double& t = loop.t;
   long& steps = loop.steps;
-  TimeStepSettings ts{config.time.adaptive, config.time.courant, config.time.dt_max, config.time.dt};
+  TimeStepSettings ts{config.time.adaptive, config.time.courant, config.time.dt_max,
+                      config.time.dt};
   Progress progress(config.output.progress, config.time.end);
   auto save_checkpoint = [&] {
     StateWriter out;
@@ -191,18 +213,23 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
   ParticleCloud<2> last_good = cloud;
   RunOutcome outcome{0, folder, ""};
   try {
-    while (t < config.time.end - 1e-12 && (config.time.max_steps == 0 || steps < config.time.max_steps)) {
+    while (t < config.time.end - 1e-12 &&
+           (config.time.max_steps == 0 || steps < config.time.max_steps)) {
       double dt = next_time_step<2>(ts, cloud.velocity, l0);
       double target = std::min(config.time.end, loop.next_row * interval);
-      if (loop.next_snapshot < snapshot_times.size()) target = std::min(target, snapshot_times[loop.next_snapshot]);
-      if (target - t > 1e-12) dt = std::min(dt, target - t);
+      if (loop.next_snapshot < snapshot_times.size())
+        target = std::min(target, snapshot_times[loop.next_snapshot]);
+      if (target - t > 1e-12)
+        dt = std::min(dt, target - t);
       last_good = cloud;
       loop.particle_steps += static_cast<double>(cloud.size());
       last = step.advance(cloud, dt, steps, t);
       soil.advance(cloud, step, dt);
-      if (config.solver.dump_time >= 0 && !loop.dumped && t + dt >= config.solver.dump_time - 1e-12) {
+      if (config.solver.dump_time >= 0 && !loop.dumped &&
+          t + dt >= config.solver.dump_time - 1e-12) {
         // The PPE system of this step, for outside tools and the solver tests (Matrix Market).
-        write_matrix_market(folder + "/ppe_A.mtx", step.last_system().A, step.last_system().symmetry);
+        write_matrix_market(folder + "/ppe_A.mtx", step.last_system().A,
+                            step.last_system().symmetry);
         write_matrix_market_vector(folder + "/ppe_b.mtx", step.last_system().b);
         loop.dumped = true;
       }
@@ -211,19 +238,21 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
       t += dt;
       ++steps;
       if (!last.solve.converged)
-        record.warn(fmt::format("step {} t = {:.6g} s: PPE not converged (residual {:.3g})", steps, t,
-                                last.solve.relative_residual));
+        record.warn(fmt::format("step {} t = {:.6g} s: PPE not converged (residual {:.3g})", steps,
+                                t, last.solve.relative_residual));
       const auto t0 = Clock::now();
       if (t >= loop.next_row * interval - 1e-9) {
         write_row(t, dt);
-        while (loop.next_row * interval <= t + 1e-9) ++loop.next_row;
+        while (loop.next_row * interval <= t + 1e-9)
+          ++loop.next_row;
       }
       output_seconds += seconds_since(t0);
       due_snapshots(t);
       progress.update(t, steps);
-      const bool by_steps = config.output.checkpoint_steps > 0 && steps % config.output.checkpoint_steps == 0;
-      const bool by_time =
-          config.output.checkpoint_seconds > 0 && seconds_since(last_checkpoint) >= config.output.checkpoint_seconds;
+      const bool by_steps =
+          config.output.checkpoint_steps > 0 && steps % config.output.checkpoint_steps == 0;
+      const bool by_time = config.output.checkpoint_seconds > 0 &&
+                           seconds_since(last_checkpoint) >= config.output.checkpoint_seconds;
       if (by_steps || by_time || stop_requested) {
         save_checkpoint();
         last_checkpoint = Clock::now();
@@ -232,8 +261,10 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
         progress.finish();
         std::signal(SIGINT, SIG_DFL);
         std::signal(SIGTERM, SIG_DFL);
-        return {130, folder, fmt::format("interrupted at t = {:.6g} s, step {}: checkpoint written, resume with "
-                                         "mpslab run --resume {}", t, steps, folder)};
+        return {130, folder,
+                fmt::format("interrupted at t = {:.6g} s, step {}: checkpoint written, resume with "
+                            "mpslab run --resume {}",
+                            t, steps, folder)};
       }
     }
   } catch (const std::exception& fault) {
@@ -243,14 +274,17 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
   progress.finish();
   const double loop_seconds = seconds_since(loop_start) - output_seconds;
   series.flush();
-  if (outcome.exit_code == 0 && (snapshot_times.empty() || loop.next_snapshot < snapshot_times.size()))
+  if (outcome.exit_code == 0 &&
+      (snapshot_times.empty() || loop.next_snapshot < snapshot_times.size()))
     due_snapshots(t);
 
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  record.finish(cloud, step, soil, {t, steps, loop.escaped, seconds_since(start), loop_seconds, output_seconds,
-                                    loop.particle_steps, loop.initial_area});
-  record.write_summary(folder + "/summary.json", outcome.exit_code == 0 ? "completed" : "failed", outcome.message);
+  record.finish(cloud, step, soil,
+                {t, steps, loop.escaped, seconds_since(start), loop_seconds, output_seconds,
+                 loop.particle_steps, loop.initial_area});
+  record.write_summary(folder + "/summary.json", outcome.exit_code == 0 ? "completed" : "failed",
+                       outcome.message);
   return outcome;
 }
 

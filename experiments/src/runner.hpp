@@ -2,7 +2,8 @@
 //   resolved.toml   the complete effective config, rerunnable
 //   timeseries.csv  t, dt, front_x, energies, PPE iterations, probes, ... at the output interval
 //   snapshot_*.vtu  + snapshots.pvd at the configured times (hit exactly)
-//   summary.json    counts, steps, timings, build, metrics, status; written last (atomically), so a folder
+//   summary.json    counts, steps, timings, build, metrics, status; written last (atomically), so a
+//   folder
 //                   without a complete summary.json is an unfinished run.
 #pragma once
 
@@ -21,11 +22,12 @@ struct RunOutcome {
 // The default folder: runs/<config name>-<UTC timestamp>/.
 std::string default_run_folder(const RunConfig& config);
 
-// Creates the folder (ConfigError-like std::invalid_argument if it cannot: exit code 2 for the caller), runs, and
-// writes every output. Faults during the run give exit code 3 and "status": "failed" with the reason.
-// resume = true continues from <folder>/checkpoint.bin (written every output.checkpoint_steps steps or
-// checkpoint_seconds of wall time, and on SIGINT/SIGTERM, which then end the run with exit code 130); the resumed
-// run's timeseries.csv and final state are bit-identical to an uninterrupted run with the same thread count.
+// Creates the folder (ConfigError-like std::invalid_argument if it cannot: exit code 2 for the
+// caller), runs, and writes every output. Faults during the run give exit code 3 and "status":
+// "failed" with the reason. resume = true continues from <folder>/checkpoint.bin (written every
+// output.checkpoint_steps steps or checkpoint_seconds of wall time, and on SIGINT/SIGTERM, which
+// then end the run with exit code 130); the resumed run's timeseries.csv and final state are
+// bit-identical to an uninterrupted run with the same thread count.
 RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bool resume = false);
 
 } // namespace mpslab

@@ -11,17 +11,22 @@
 namespace mpslab {
 
 int wall_layer_count(const GeometryConfig& g, double re_lap) {
-  if (g.wall_thickness > 0) return std::max(g.wall_layers, static_cast<int>(std::ceil(g.wall_thickness - 1e-9)));
+  if (g.wall_thickness > 0)
+    return std::max(g.wall_layers, static_cast<int>(std::ceil(g.wall_thickness - 1e-9)));
   return std::max(g.wall_layers, static_cast<int>(std::ceil(re_lap - 0.5 - 1e-9)));
 }
 
-void add_tank(ParticleCloud<2>& cloud, const GeometryConfig& g, double l0, double re_lap, double density) {
+void add_tank(ParticleCloud<2>& cloud, const GeometryConfig& g, double l0, double re_lap,
+              double density) {
   const int layers = wall_layer_count(g, re_lap);
-  auto kind_of = [&](int layer) { return layer < g.wall_layers ? ParticleKind::wall : ParticleKind::dummy; };
+  auto kind_of = [&](int layer) {
+    return layer < g.wall_layers ? ParticleKind::wall : ParticleKind::dummy;
+  };
   // Side walls from the bottom of the floor layers up to the tank top, both sides.
   for (int j = -layers;; ++j) {
     const double y = l0 / 2 + j * l0;
-    if (y >= g.tank_height) break;
+    if (y >= g.tank_height)
+      break;
     const int floor_layer = j < 0 ? -j - 1 : 0;
     for (int k = 0; k < layers; ++k) {
       const ParticleKind kind = kind_of(std::max(k, floor_layer));
@@ -32,12 +37,15 @@ void add_tank(ParticleCloud<2>& cloud, const GeometryConfig& g, double l0, doubl
   // Floor between the walls.
   for (int i = 0;; ++i) {
     const double x = l0 / 2 + i * l0;
-    if (x >= g.tank_width - 1e-9 * l0) break;
-    for (int k = 0; k < layers; ++k) cloud.add(kind_of(k), l0, density, Vec<2>(x, -l0 / 2 - k * l0));
+    if (x >= g.tank_width - 1e-9 * l0)
+      break;
+    for (int k = 0; k < layers; ++k)
+      cloud.add(kind_of(k), l0, density, Vec<2>(x, -l0 / 2 - k * l0));
   }
 }
 
-void add_water_column(ParticleCloud<2>& cloud, double width, double height, double l0, double density) {
+void add_water_column(ParticleCloud<2>& cloud, double width, double height, double l0,
+                      double density) {
   const int nx = static_cast<int>(std::floor(width / l0 + 1e-6));
   const int ny = static_cast<int>(std::floor(height / l0 + 1e-6));
   for (int j = 0; j < ny; ++j)
@@ -73,20 +81,24 @@ std::vector<Vec<2>> hexagonal_group_offsets(double d) {
   std::vector<Vec<2>> q{Vec<2>::Zero()};
   for (int ring = 1; ring <= 2; ++ring)
     for (int side = 0; side < 6; ++side) {
-      const double a0 = side * M_PI / 3, a1 = (side + 1) * M_PI / 3; // vertices at 0, 60, ...: flat bottom
+      const double a0 = side * M_PI / 3,
+                   a1 = (side + 1) * M_PI / 3; // vertices at 0, 60, ...: flat bottom
       const Vec<2> v0 = ring * d * Vec<2>(std::cos(a0), std::sin(a0));
       const Vec<2> v1 = ring * d * Vec<2>(std::cos(a1), std::sin(a1));
-      for (int s = 0; s < ring; ++s) q.push_back(v0 + (v1 - v0) * (static_cast<double>(s) / ring));
+      for (int s = 0; s < ring; ++s)
+        q.push_back(v0 + (v1 - v0) * (static_cast<double>(s) / ring));
     }
   return q;
 }
 
 void add_soil(ParticleCloud<2>& cloud, const SoilConfig& soil) {
-  if (soil.model == "none") return;
+  if (soil.model == "none")
+    return;
   const auto centres = soil_pile_centres(soil);
   const auto offsets = hexagonal_group_offsets(soil.member_diameter);
   // A group's lowest members sit sqrt(3) d below its centre: lower it onto the grain's footprint.
-  const double drop = soil.diameter / 2 - (std::sqrt(3.0) * soil.member_diameter + soil.member_diameter / 2);
+  const double drop =
+      soil.diameter / 2 - (std::sqrt(3.0) * soil.member_diameter + soil.member_diameter / 2);
   for (std::size_t g = 0; g < centres.size(); ++g) {
     if (soil.model == "grains") {
       cloud.add(ParticleKind::soil, soil.diameter, soil.density, centres[g]);
@@ -102,10 +114,11 @@ void add_soil(ParticleCloud<2>& cloud, const SoilConfig& soil) {
 void remove_fluid_overlapping_soil(ParticleCloud<2>& cloud) {
   std::vector<char> remove(cloud.size(), 0);
   for (std::size_t s = 0; s < cloud.size(); ++s) {
-    if (cloud.kind[s] != ParticleKind::soil) continue;
+    if (cloud.kind[s] != ParticleKind::soil)
+      continue;
     for (std::size_t f = 0; f < cloud.size(); ++f)
-      if (cloud.kind[f] == ParticleKind::fluid &&
-          (cloud.position[f] - cloud.position[s]).norm() < 0.5 * (cloud.diameter[f] + cloud.diameter[s]))
+      if (cloud.kind[f] == ParticleKind::fluid && (cloud.position[f] - cloud.position[s]).norm() <
+                                                      0.5 * (cloud.diameter[f] + cloud.diameter[s]))
         remove[f] = 1;
   }
   cloud.remove_if(remove);
@@ -115,13 +128,15 @@ ParticleCloud<2> build_scenario(const RunConfig& c) {
   if (!c.particles.file.empty()) {
     namespace fs = std::filesystem;
     fs::path file = c.particles.file;
-    if (file.is_relative()) file = fs::path(c.source_path).parent_path() / file;
+    if (file.is_relative())
+      file = fs::path(c.source_path).parent_path() / file;
     return read_particle_file(file.string());
   }
   ParticleCloud<2> cloud;
   add_tank(cloud, c.geometry, c.particles.l0, c.policies.re_lap, c.fluid.density);
   add_soil(cloud, c.soil);
-  add_water_column(cloud, c.geometry.column_width, c.geometry.column_height, c.particles.l0, c.fluid.density);
+  add_water_column(cloud, c.geometry.column_width, c.geometry.column_height, c.particles.l0,
+                   c.fluid.density);
   remove_fluid_overlapping_soil(cloud);
   return cloud;
 }

@@ -24,11 +24,14 @@ DemParameters dem_parameters(const DemConfig& c) {
   return p;
 }
 
-SoilCoupling::SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, RunRecord&, const std::string& folder,
-                           bool resume) {
-  if (cloud.count(ParticleKind::soil) == 0) return;
-  integrator_ = std::make_unique<SoilIntegrator>(cloud, dem_parameters(config.dem), config.geometry.tank_width);
-  if (resume) return;
+SoilCoupling::SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, RunRecord&,
+                           const std::string& folder, bool resume) {
+  if (cloud.count(ParticleKind::soil) == 0)
+    return;
+  integrator_ = std::make_unique<SoilIntegrator>(cloud, dem_parameters(config.dem),
+                                                 config.geometry.tank_width);
+  if (resume)
+    return;
   if (config.soil.settle_time > 0) {
     integrator_->set_time(-config.soil.settle_time);
     integrator_->settle(cloud, Vec<2>(0.0, -config.gravity), config.soil.settle_time);
@@ -38,12 +41,15 @@ SoilCoupling::SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, Run
   initial_centroid_ = centroid();
   csv_path_ = folder + "/soil.csv";
   csv_.open(csv_path_);
-  if (!csv_) throw std::invalid_argument(folder + "/soil.csv: cannot write");
-  csv_ << "t,id,group,x,y,angle,u,v,omega,hydro_fx,hydro_fy,hydro_torque,contact_fx,contact_fy,contact_torque\n";
+  if (!csv_)
+    throw std::invalid_argument(folder + "/soil.csv: cannot write");
+  csv_ << "t,id,group,x,y,angle,u,v,omega,hydro_fx,hydro_fy,hydro_torque,contact_fx,contact_fy,"
+          "contact_torque\n";
 }
 
 void SoilCoupling::save(StateWriter& out) {
-  if (!integrator_) return;
+  if (!integrator_)
+    return;
   csv_.flush();
   integrator_->save(out);
   out.put(initial_centroid_);
@@ -51,7 +57,8 @@ void SoilCoupling::save(StateWriter& out) {
 }
 
 void SoilCoupling::load(StateReader& in, const std::string& folder) {
-  if (!integrator_) return;
+  if (!integrator_)
+    return;
   integrator_->load(in);
   in.get(initial_centroid_);
   std::uintmax_t bytes = 0;
@@ -59,23 +66,27 @@ void SoilCoupling::load(StateReader& in, const std::string& folder) {
   csv_path_ = folder + "/soil.csv";
   std::filesystem::resize_file(csv_path_, bytes);
   csv_.open(csv_path_, std::ios::app);
-  if (!csv_) throw std::invalid_argument(csv_path_ + ": cannot append");
+  if (!csv_)
+    throw std::invalid_argument(csv_path_ + ": cannot append");
 }
 
 void SoilCoupling::advance(ParticleCloud<2>& cloud, const MpsStep& step, double dt) {
-  if (!integrator_) return;
+  if (!integrator_)
+    return;
   const auto start = std::chrono::steady_clock::now();
   integrator_->advance(cloud, step.hydrodynamic_acceleration(), dt);
   dem_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void SoilCoupling::write_records(double t) {
-  if (!integrator_) return;
+  if (!integrator_)
+    return;
   for (const auto& b : integrator_->body_records())
-    csv_ << fmt::format("{:.6g},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
-                        t, b.id, b.group, b.x, b.y, b.angle, b.u, b.v, b.omega, b.hydrodynamic_force.x(),
-                        b.hydrodynamic_force.y(), b.hydrodynamic_torque, b.contact_force.x(), b.contact_force.y(),
-                        b.contact_torque);
+    csv_ << fmt::format("{:.6g},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:."
+                        "6g},{:.6g},{:.6g},{:.6g}\n",
+                        t, b.id, b.group, b.x, b.y, b.angle, b.u, b.v, b.omega,
+                        b.hydrodynamic_force.x(), b.hydrodynamic_force.y(), b.hydrodynamic_torque,
+                        b.contact_force.x(), b.contact_force.y(), b.contact_torque);
 }
 
 } // namespace mpslab

@@ -1,6 +1,7 @@
-// The MPS-DEM coupling of a run (seed eqs. 1-2; method.md sections 3.5, 4-6): the MPS step hands each soil
-// particle its hydrodynamic acceleration, the soil integrator (DEM contacts + rigid groups) alone moves the soil.
-// Before the release the dry pile settles with DEM alone; per-body records go to soil.csv.
+// The MPS-DEM coupling of a run (seed eqs. 1-2; method.md sections 3.5, 4-6): the MPS step hands
+// each soil particle its hydrodynamic acceleration, the soil integrator (DEM contacts + rigid
+// groups) alone moves the soil. Before the release the dry pile settles with DEM alone; per-body
+// records go to soil.csv.
 #pragma once
 
 #include "experiments/src/config.hpp"
@@ -19,10 +20,11 @@ DemParameters dem_parameters(const DemConfig& config);
 
 class SoilCoupling {
 public:
-  // No soil particles: inactive. Otherwise validates (std::invalid_argument), settles, opens soil.csv in folder.
-  // resume: a checkpoint will be loaded, so neither settle nor start soil.csv afresh.
-  SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, RunRecord& record, const std::string& folder,
-               bool resume = false);
+  // No soil particles: inactive. Otherwise validates (std::invalid_argument), settles, opens
+  // soil.csv in folder. resume: a checkpoint will be loaded, so neither settle nor start soil.csv
+  // afresh.
+  SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud, RunRecord& record,
+               const std::string& folder, bool resume = false);
   void save(StateWriter& out);
   void load(StateReader& in, const std::string& folder);
 

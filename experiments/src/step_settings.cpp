@@ -23,10 +23,14 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
   std::visit(
       [&](auto& fs) {
         using T = std::remove_cvref_t<decltype(fs)>;
-        if constexpr (std::is_same_v<T, NumberDensitySurface>) fs.beta = p.beta;
-        if constexpr (std::is_same_v<T, AreaSurface> || std::is_same_v<T, AreaScaledSurface>) fs.c = p.area_c;
-        if constexpr (std::is_same_v<T, NeighbourCountSurface>) fs.ratio = p.count_beta;
-        if constexpr (std::is_same_v<T, AlphaShapeSurface>) fs.alpha_radius = p.alpha_radius;
+        if constexpr (std::is_same_v<T, NumberDensitySurface>)
+          fs.beta = p.beta;
+        if constexpr (std::is_same_v<T, AreaSurface> || std::is_same_v<T, AreaScaledSurface>)
+          fs.c = p.area_c;
+        if constexpr (std::is_same_v<T, NeighbourCountSurface>)
+          fs.ratio = p.count_beta;
+        if constexpr (std::is_same_v<T, AlphaShapeSurface>)
+          fs.alpha_radius = p.alpha_radius;
       },
       ops.free_surface);
   ops.neighbours = NeighbourParams{p.re_n, p.re_lap, c.particles.l0};
@@ -63,7 +67,8 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
   s.fluid_viscosity = c.fluid.viscosity;
   s.soil_viscosity = c.soil.viscosity;
   s.gravity = c.gravity;
-  s.tank = TankBounds{c.geometry.tank_width, c.geometry.tank_height, wall_thickness, c.geometry.domain_margin};
+  s.tank = TankBounds{c.geometry.tank_width, c.geometry.tank_height, wall_thickness,
+                      c.geometry.domain_margin};
   return s;
 }
 

@@ -1,5 +1,5 @@
-// From the typed config to the MPS step's settings: policy names become variant alternatives (once, at start),
-// with their parameters set from the same [policies] table.
+// From the typed config to the MPS step's settings: policy names become variant alternatives (once,
+// at start), with their parameters set from the same [policies] table.
 #pragma once
 
 #include "experiments/src/config.hpp"

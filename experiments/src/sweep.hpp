@@ -1,17 +1,18 @@
-// Ablation sweeps (design.md "Config, runs, outputs"; automan's habit): a base config plus lists of values for any
-// keys, expanded into their Cartesian product, minus excluded combinations.
+// Ablation sweeps (design.md "Config, runs, outputs"; automan's habit): a base config plus lists of
+// values for any keys, expanded into their Cartesian product, minus excluded combinations.
 //
 //   base = "../dam_break/dam_break.toml"         # relative to the sweep file
 //   [sweep]
 //   "policies.constraint" = ["density", "divergence"]
 //   "particles.l0" = [0.01, 0.005]
-//   [[exclude]]                                   # optional: every combination matching all keys is left out
-//   "policies.constraint" = "divergence"
-//   "particles.l0" = 0.005
+//   [[exclude]]                                   # optional: every combination matching all keys
+//   is left out "policies.constraint" = "divergence" "particles.l0" = 0.005
 //
-// Every run is its own process (`mpslab run`), in a folder named from its parameters; a run whose summary.json is
-// complete is skipped, so a killed sweep resumes; a failed run is recorded with its error and the others go on.
-// `--shard k/n` runs the combinations with index = k - 1 (mod n): a cluster job array splits a sweep.
+// Every run is its own process (`mpslab run`), in a folder named from its parameters; a run whose
+// summary.json is complete is skipped, so a killed sweep resumes; a failed run is recorded with its
+// error and the others go on.
+// `--shard k/n` runs the combinations with index = k - 1 (mod n): a cluster job array splits a
+// sweep.
 #pragma once
 
 #include <string>
@@ -26,29 +27,29 @@ struct SweepRun {
 };
 
 struct SweepPlan {
-  std::string name;             // the sweep file's stem
-  std::string base;             // base config path
+  std::string name;              // the sweep file's stem
+  std::string base;              // base config path
   std::vector<std::string> keys; // swept keys, file order
-  std::vector<SweepRun> runs;   // the whole product minus exclusions, in a stable order
+  std::vector<SweepRun> runs;    // the whole product minus exclusions, in a stable order
 };
 
-// Parses and validates the sweep file: unknown keys, empty lists and wrong types fail here (ConfigError), before
-// anything runs; every combination is checked against the base config.
+// Parses and validates the sweep file: unknown keys, empty lists and wrong types fail here
+// (ConfigError), before anything runs; every combination is checked against the base config.
 SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& extra_overrides = {});
 
 struct SweepOptions {
-  std::string folder;         // default runs/<sweep name>
+  std::string folder; // default runs/<sweep name>
   int jobs = 1;
   int shard_index = 1, shard_count = 1;
-  std::string mpslab;         // the executable that runs one config
+  std::string mpslab; // the executable that runs one config
   std::vector<std::string> extra_overrides;
 };
 
 // Parses "k/n" (1 <= k <= n); throws ConfigError.
 void parse_shard(const std::string& text, int& k, int& n);
 
-// Runs this shard's missing runs, then writes results.csv and results.md over every finished run of the plan.
-// Returns the number of failed runs of this invocation.
+// Runs this shard's missing runs, then writes results.csv and results.md over every finished run of
+// the plan. Returns the number of failed runs of this invocation.
 int run_sweep(const SweepPlan& plan, const SweepOptions& options);
 
 // results.csv / results.md from the run folders (also usable on its own).

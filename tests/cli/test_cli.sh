@@ -33,4 +33,25 @@ expect 2 "PETSc options must start with -ppe_" -- "$mpslab" run "$src/experiment
 expect 0 "run complete" -- "$mpslab" run "$src/experiments/dam_break/dam_break.toml" --set particles.l0=0.01 \
   --set time.end=0.005 --out "$work/ok"
 grep -q '"status": "completed"' "$work/ok/summary.json" || { echo "FAILED: summary.json not completed"; fail=1; }
+
+# mpslab operators on a hand-made cloud: a 7 x 7 lattice, u = (x, 0), p = y: the centre particle has n = n0,
+# div u = 1 and grad p = (0, 1) with the classic operators.
+{
+  echo "x,y,diameter,kind,u,v,p"
+  for j in 0 1 2 3 4 5 6; do for i in 0 1 2 3 4 5 6; do
+    echo "0.0$i,0.0$j,0.01,fluid,0.0$i,0,0.0$j"
+  done; done
+} >"$work/cloud.csv"
+expect 0 "" -- "$mpslab" operators "$work/cloud.csv" --out "$work/values.csv"
+head -1 "$work/values.csv" | grep -q "n,n_x,n_y,div_u,grad_p_x,grad_p_y,lap_p" || { echo "FAILED: operators columns"; fail=1; }
+/usr/bin/python3 - "$work/values.csv" <<'PY' || fail=1
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+c = rows[24]  # the centre of the 7 x 7 lattice
+ok = abs(float(c["n"]) - 6.5397) < 1e-3 and abs(float(c["div_u"]) - 1) < 1e-9 and abs(float(c["grad_p_y"]) - 1) < 1e-9
+print("ok: operators on a lattice" if ok else f"FAILED: operators on a lattice: {c}")
+sys.exit(0 if ok else 1)
+PY
+printf 'x,y,diameter,kind,u,v,p\n0,0,0.01,gas,0,0,0\n' >"$work/badcloud.csv"
+expect 2 "badcloud.csv" -- "$mpslab" operators "$work/badcloud.csv" --out "$work/bad.csv"
 exit $fail

@@ -1,4 +1,5 @@
-// Config parsing: every kind of bad input is an error naming the file, line and key, and what was expected.
+// Config parsing: every kind of bad input is an error naming the file, line and key, and what was
+// expected.
 #include "experiments/src/config.hpp"
 
 #include <catch2/catch.hpp>
@@ -58,7 +59,8 @@ TEST_CASE("a wrong type is an error", "[config]") {
   CHECK_THAT(e, Catch::Contains("fluid.density"));
   CHECK_THAT(e, Catch::Contains("expected a number"));
   CHECK_THAT(error_of(minimal, {"time.max_steps=1.5"}), Catch::Contains("expected an integer"));
-  CHECK_THAT(error_of(minimal + "[output]\nprogress = 1\n"), Catch::Contains("expected true or false"));
+  CHECK_THAT(error_of(minimal + "[output]\nprogress = 1\n"),
+             Catch::Contains("expected true or false"));
 }
 
 TEST_CASE("a missing required key is an error", "[config]") {
@@ -69,12 +71,14 @@ TEST_CASE("a missing required key is an error", "[config]") {
 
 TEST_CASE("out-of-range values are errors", "[config]") {
   CHECK_THAT(error_of(minimal, {"particles.l0=-0.01"}), Catch::Contains("--set particles.l0"));
-  CHECK_THAT(error_of(minimal, {"particles.l0=-0.01"}), Catch::Contains("expected a finite number > 0"));
+  CHECK_THAT(error_of(minimal, {"particles.l0=-0.01"}),
+             Catch::Contains("expected a finite number > 0"));
   const std::string column = error_of(minimal, {"geometry.column_width=0.8"});
   CHECK_THAT(column, Catch::Contains("geometry.column_width"));
   CHECK_THAT(column, Catch::Contains("no wider than the tank"));
   CHECK_THAT(error_of(minimal + "[solver]\ntolerance = nan\n"), Catch::Contains("finite"));
-  CHECK_THAT(error_of(minimal + "[soil]\nmodel = \"grains\"\ncentre_x = 0.59\n"), Catch::Contains("soil.centre_x"));
+  CHECK_THAT(error_of(minimal + "[soil]\nmodel = \"grains\"\ncentre_x = 0.59\n"),
+             Catch::Contains("soil.centre_x"));
 }
 
 TEST_CASE("an unknown policy name lists the valid names", "[config]") {
@@ -91,8 +95,9 @@ TEST_CASE("a syntax error names the line", "[config]") {
 }
 
 TEST_CASE("command-line overrides set any key, bare words are strings", "[config]") {
-  const RunConfig c = parse_config(minimal, "case.toml", {"policies.radius=averaged", "time.end=0.5",
-                                                          "output.snapshot_times=[0.1, 0.57]"});
+  const RunConfig c = parse_config(
+      minimal, "case.toml",
+      {"policies.radius=averaged", "time.end=0.5", "output.snapshot_times=[0.1, 0.57]"});
   CHECK(c.policies.radius == "averaged");
   CHECK(c.time.end == 0.5);
   CHECK(c.output.snapshot_times == std::vector<double>{0.1, 0.57});
@@ -100,8 +105,8 @@ TEST_CASE("command-line overrides set any key, bare words are strings", "[config
 }
 
 TEST_CASE("resolved.toml reproduces the effective config", "[config]") {
-  RunConfig c = parse_config(minimal + "[[probes]]\nname = \"floor\"\nx = 0.1\ny = 0.01\n", "case.toml",
-                             {"policies.weight=length_ratio"});
+  RunConfig c = parse_config(minimal + "[[probes]]\nname = \"floor\"\nx = 0.1\ny = 0.01\n",
+                             "case.toml", {"policies.weight=length_ratio"});
   const RunConfig again = parse_config(to_toml(c), "case.toml");
   CHECK(to_toml(again) == to_toml(c));
   CHECK(again.policies.weight == "length_ratio");

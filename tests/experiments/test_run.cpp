@@ -1,5 +1,6 @@
-// Whole runs: a valid run folder (VTK XML, CSV, summary), and short regression versions of the water
-// experiments (coarse dam break against Martin & Moyce, coarse hydrostatic tank) for classic and EMPS policies.
+// Whole runs: a valid run folder (VTK XML, CSV, summary), and short regression versions of the
+// water experiments (coarse dam break against Martin & Moyce, coarse hydrostatic tank) for classic
+// and EMPS policies.
 #include "experiments/src/config.hpp"
 #include "experiments/src/runner.hpp"
 
@@ -36,11 +37,13 @@ nlohmann::json run(const std::string& name, const std::vector<std::string>& over
   return nlohmann::json::parse(slurp(fs::path(folder) / "summary.json"));
 }
 
-const std::vector<std::string> coarse_dam_break{"particles.l0=0.01", "time.end=0.26", "output.snapshot_times=[0.0]"};
-const std::vector<std::string> emps{"policies.radius=averaged", "policies.weight=length_ratio",
-                                    "policies.gradient=directional", "policies.divergence=directional",
-                                    "policies.laplacian=instantaneous", "policies.free_surface=area",
-                                    "policies.constraint=divergence", "solver.name=eigen_bicgstab_ilut"};
+const std::vector<std::string> coarse_dam_break{"particles.l0=0.01", "time.end=0.26",
+                                                "output.snapshot_times=[0.0]"};
+const std::vector<std::string> emps{
+    "policies.radius=averaged",         "policies.weight=length_ratio",
+    "policies.gradient=directional",    "policies.divergence=directional",
+    "policies.laplacian=instantaneous", "policies.free_surface=area",
+    "policies.constraint=divergence",   "solver.name=eigen_bicgstab_ilut"};
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -50,8 +53,9 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
 } // namespace
 
 TEST_CASE("a water run writes a complete run folder", "[run]") {
-  const auto s = run("folder", {"particles.l0=0.01", "time.end=0.02", "output.snapshot_times=[0.0, 0.013]",
-                                "output.timeseries_interval=0.005"});
+  const auto s =
+      run("folder", {"particles.l0=0.01", "time.end=0.02", "output.snapshot_times=[0.0, 0.013]",
+                     "output.timeseries_interval=0.005"});
   const fs::path folder = fs::path(MPSLAB_BINARY_DIR) / "test_runs/folder";
   CHECK(s["status"] == "completed");
   CHECK(s["counts"]["fluid"] == 200);
@@ -63,7 +67,8 @@ TEST_CASE("a water run writes a complete run folder", "[run]") {
   std::ifstream csv(folder / "timeseries.csv");
   std::string header, row, last;
   std::getline(csv, header);
-  CHECK_THAT(header, Catch::StartsWith("t,dt,front_x,fluid_kinetic_energy,soil_kinetic_energy,ppe_iterations"));
+  CHECK_THAT(header, Catch::StartsWith(
+                         "t,dt,front_x,fluid_kinetic_energy,soil_kinetic_energy,ppe_iterations"));
   int rows = 0;
   while (std::getline(csv, row)) {
     ++rows;
@@ -79,7 +84,8 @@ TEST_CASE("a water run writes a complete run folder", "[run]") {
   CHECK_THAT(vtu, Catch::Contains("<VTKFile type=\"UnstructuredGrid\""));
   const auto points = s["counts"]["total"].get<int>();
   CHECK_THAT(vtu, Catch::Contains("NumberOfPoints=\"" + std::to_string(points) + "\""));
-  for (const char* field : {"kind", "diameter", "density", "pressure", "velocity", "group", "free_surface"})
+  for (const char* field :
+       {"kind", "diameter", "density", "pressure", "velocity", "group", "free_surface"})
     CHECK_THAT(vtu, Catch::Contains(std::string("Name=\"") + field + "\""));
   CHECK_THAT(vtu, Catch::EndsWith("</VTKFile>\n"));
 }
@@ -88,8 +94,9 @@ TEST_CASE("coarse dam break follows Martin & Moyce (classic and EMPS)", "[run][r
   // l0 = a/10 is four times coarser than the experiment's target; the bounds are this resolution's.
   const auto classic = run("dam_classic", coarse_dam_break);
   const auto& v = classic["validation"];
-  WARN("classic: rms " << v["martin_moyce_rms_rel_error"] << ", shifted " << v["martin_moyce_shifted_rms_rel_error"]
-                       << " at dT " << v["martin_moyce_best_shift"] << ", volume drift " << v["volume_drift"]);
+  WARN("classic: rms " << v["martin_moyce_rms_rel_error"] << ", shifted "
+                       << v["martin_moyce_shifted_rms_rel_error"] << " at dT "
+                       << v["martin_moyce_best_shift"] << ", volume drift " << v["volume_drift"]);
   CHECK(v["martin_moyce_rms_rel_error"].get<double>() < 0.25);
   CHECK(v["martin_moyce_shifted_rms_rel_error"].get<double>() < 0.08);
   CHECK(std::abs(v["volume_drift"].get<double>()) < 0.05);
@@ -97,8 +104,9 @@ TEST_CASE("coarse dam break follows Martin & Moyce (classic and EMPS)", "[run][r
 
   const auto e = run("dam_emps", coarse_dam_break + emps);
   const auto& w = e["validation"];
-  WARN("EMPS: rms " << w["martin_moyce_rms_rel_error"] << ", shifted " << w["martin_moyce_shifted_rms_rel_error"]
-                    << ", volume drift " << w["volume_drift"] << ", area drift " << w["area_drift"]);
+  WARN("EMPS: rms " << w["martin_moyce_rms_rel_error"] << ", shifted "
+                    << w["martin_moyce_shifted_rms_rel_error"] << ", volume drift "
+                    << w["volume_drift"] << ", area drift " << w["area_drift"]);
   CHECK(w["martin_moyce_rms_rel_error"].get<double>() < 0.25);
   CHECK(std::abs(w["area_drift"].get<double>()) < 0.15);
 }
@@ -110,10 +118,12 @@ TEST_CASE("coarse hydrostatic tank: probe pressure near rho g h", "[run][regress
                         "policies.constraint=" + constraint},
                        "hydrostatic");
     const auto& v = s["validation"];
-    WARN(constraint << ": mean error " << v["hydrostatic_mean_rel_error"] << ", std " << v["hydrostatic_std_rel"]
-                    << ", volume drift " << v["volume_drift"]);
-    // Classic density-source MPS has the known spiky pressure here (std > 100 % of rho g h at l0 = h/20): its mean
-    // is held to 30 %, the divergence and mixed sources to 10 % (measured: -17 %, +2.7 %, +1.4 %).
-    CHECK(std::abs(v["hydrostatic_mean_rel_error"].get<double>()) < (constraint == "density" ? 0.3 : 0.1));
+    WARN(constraint << ": mean error " << v["hydrostatic_mean_rel_error"] << ", std "
+                    << v["hydrostatic_std_rel"] << ", volume drift " << v["volume_drift"]);
+    // Classic density-source MPS has the known spiky pressure here (std > 100 % of rho g h at l0 =
+    // h/20): its mean is held to 30 %, the divergence and mixed sources to 10 % (measured: -17 %,
+    // +2.7 %, +1.4 %).
+    CHECK(std::abs(v["hydrostatic_mean_rel_error"].get<double>()) <
+          (constraint == "density" ? 0.3 : 0.1));
   }
 }

@@ -1,5 +1,5 @@
-// Scenario builders: tank layers cover the Laplacian radius, the column lattice, the soil pile and groups, and
-// no overlaps at t = 0.
+// Scenario builders: tank layers cover the Laplacian radius, the column lattice, the soil pile and
+// groups, and no overlaps at t = 0.
 #include "experiments/src/config.hpp"
 #include "experiments/src/particle_file.hpp"
 #include "experiments/src/scenario.hpp"
@@ -26,10 +26,13 @@ double min_gap(const ParticleCloud<2>& cloud, ParticleKind a, ParticleKind b) {
   double gap = 1e9;
   for (std::size_t i = 0; i < cloud.size(); ++i)
     for (std::size_t j = 0; j < cloud.size(); ++j) {
-      if (i == j || cloud.kind[i] != a || cloud.kind[j] != b) continue;
-      if (a == ParticleKind::soil && b == ParticleKind::soil && cloud.group[i] >= 0 && cloud.group[i] == cloud.group[j])
+      if (i == j || cloud.kind[i] != a || cloud.kind[j] != b)
         continue;
-      const double d = (cloud.position[i] - cloud.position[j]).norm() - 0.5 * (cloud.diameter[i] + cloud.diameter[j]);
+      if (a == ParticleKind::soil && b == ParticleKind::soil && cloud.group[i] >= 0 &&
+          cloud.group[i] == cloud.group[j])
+        continue;
+      const double d = (cloud.position[i] - cloud.position[j]).norm() -
+                       0.5 * (cloud.diameter[i] + cloud.diameter[j]);
       gap = std::min(gap, d);
     }
   return gap;
@@ -44,11 +47,14 @@ TEST_CASE("the tank's wall and dummy layers cover re_lap l0", "[scenario]") {
   CHECK(wall_layer_count(g, 4.0) == 4);
   ParticleCloud<2> cloud;
   add_tank(cloud, g, 0.01, 3.1, 1000.0);
-  // The deepest layer centre is 2.5 l0 behind the face: a fluid particle at l0/2 reaches 3.1 l0 - 0.5 l0 = 2.6 l0.
+  // The deepest layer centre is 2.5 l0 behind the face: a fluid particle at l0/2 reaches 3.1 l0 -
+  // 0.5 l0 = 2.6 l0.
   double deepest = 0;
-  for (const auto& x : cloud.position) deepest = std::min(deepest, x.y());
+  for (const auto& x : cloud.position)
+    deepest = std::min(deepest, x.y());
   CHECK(deepest == Approx(-0.025));
-  // Two wall layers (the default) and one dummy layer: the wall layers are the inner two at every face.
+  // Two wall layers (the default) and one dummy layer: the wall layers are the inner two at every
+  // face.
   CHECK(cloud.count(ParticleKind::dummy) > 0);
   CHECK(cloud.count(ParticleKind::wall) > cloud.count(ParticleKind::dummy));
   for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -80,7 +86,8 @@ TEST_CASE("the seed's pile: 30 grains or 30 groups of 19, no overlaps", "[scenar
   CHECK(ids.size() == 30);
   CHECK(min_gap(groups, ParticleKind::soil, ParticleKind::soil) >= 0.0);
   for (std::size_t i = 0; i < groups.size(); ++i)
-    if (groups.kind[i] == ParticleKind::soil) CHECK(groups.position[i].y() - 0.0025 >= -1e-12);
+    if (groups.kind[i] == ParticleKind::soil)
+      CHECK(groups.position[i].y() - 0.0025 >= -1e-12);
 }
 
 TEST_CASE("a 19-member group spans 2.5 cm corner to corner, flat side down", "[scenario]") {
@@ -93,7 +100,8 @@ TEST_CASE("a 19-member group spans 2.5 cm corner to corner, flat side down", "[s
   }
   CHECK(2 * xmax + 0.005 == Approx(0.025));
   int bottom = 0;
-  for (const auto& p : q) bottom += std::abs(p.y() - ymin) < 1e-12;
+  for (const auto& p : q)
+    bottom += std::abs(p.y() - ymin) < 1e-12;
   CHECK(bottom == 3);
 }
 
@@ -109,7 +117,8 @@ TEST_CASE("particle files round-trip and bad rows name the line", "[scenario]") 
   CHECK(back.group[1] == 0);
   {
     std::ofstream bad(path);
-    bad << "kind,diameter,density,x,y,u,v,group\nfluid,0.005,1000,0.1,0.2,0,0,-1\nfluid,0.005,1000,nan,0.2,0,0,-1\n";
+    bad << "kind,diameter,density,x,y,u,v,group\nfluid,0.005,1000,0.1,0.2,0,0,-1\nfluid,0.005,1000,"
+           "nan,0.2,0,0,-1\n";
   }
   CHECK_THROWS_WITH(read_particle_file(path), Catch::Contains(":3:") && Catch::Contains("'x'"));
   {

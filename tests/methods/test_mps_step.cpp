@@ -1,7 +1,7 @@
-// The MPS step on hand-made clouds: matrix symmetry follows the policy set, escaped particles leave every
-// per-particle array aligned (the soil integrator reads one hydrodynamic acceleration per particle), soil is not
-// moved by the MPS step, and the pressure solve of a resting column is hydrostatic-like (positive, growing with
-// depth).
+// The MPS step on hand-made clouds: matrix symmetry follows the policy set, escaped particles leave
+// every per-particle array aligned (the soil integrator reads one hydrodynamic acceleration per
+// particle), soil is not moved by the MPS step, and the pressure solve of a resting column is
+// hydrostatic-like (positive, growing with depth).
 #include "methods/mps_step.hpp"
 
 #include <catch2/catch.hpp>
@@ -15,11 +15,13 @@ ParticleCloud<2> block_with_grain(double l0) {
   ParticleCloud<2> cloud;
   for (int j = -3; j < 0; ++j)
     for (int i = -3; i < 23; ++i)
-      cloud.add(j == -1 ? ParticleKind::wall : ParticleKind::dummy, l0, 1000, Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
+      cloud.add(j == -1 ? ParticleKind::wall : ParticleKind::dummy, l0, 1000,
+                Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
   for (int j = 0; j < 10; ++j)
     for (int i = 0; i < 20; ++i) {
       const Vec<2> x((i + 0.5) * l0, (j + 0.5) * l0);
-      if ((x - Vec<2>(10 * l0, 5 * l0)).norm() < 1.5 * l0) continue;
+      if ((x - Vec<2>(10 * l0, 5 * l0)).norm() < 1.5 * l0)
+        continue;
       cloud.add(ParticleKind::fluid, l0, 1000, x);
     }
   cloud.add(ParticleKind::soil, 2 * l0, 2650, Vec<2>(10 * l0, 5 * l0));
@@ -59,16 +61,20 @@ TEST_CASE("a step keeps soil in place and solves a positive pressure", "[mps_ste
   CHECK(r.unknowns > 100);
   CHECK(cloud.position[grain] == before);
   CHECK(cloud.velocity[grain].norm() == 0.0);
-  // The grain's hydrodynamic acceleration: gravity less the pressure (buoyancy) push, so between -g and 0.
+  // The grain's hydrodynamic acceleration: gravity less the pressure (buoyancy) push, so between -g
+  // and 0.
   const Vec<2> a = step.hydrodynamic_acceleration()[grain];
   CHECK(a.y() < 0.0);
   CHECK(a.y() > -9.81 * 1.5);
   double deep = 0, shallow = 0;
   int nd = 0, ns = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (cloud.kind[i] != ParticleKind::fluid) continue;
-    if (cloud.position[i].y() < 3 * l0) deep += cloud.pressure[i], ++nd;
-    if (cloud.position[i].y() > 7 * l0) shallow += cloud.pressure[i], ++ns;
+    if (cloud.kind[i] != ParticleKind::fluid)
+      continue;
+    if (cloud.position[i].y() < 3 * l0)
+      deep += cloud.pressure[i], ++nd;
+    if (cloud.position[i].y() > 7 * l0)
+      shallow += cloud.pressure[i], ++ns;
   }
   CHECK(deep / nd > shallow / ns);
 }
@@ -76,12 +82,14 @@ TEST_CASE("a step keeps soil in place and solves a positive pressure", "[mps_ste
 TEST_CASE("an escaped particle leaves every per-particle array aligned", "[mps_step]") {
   const double l0 = 0.01;
   ParticleCloud<2> cloud = block_with_grain(l0);
-  cloud.add(ParticleKind::fluid, l0, 1000, Vec<2>(10 * l0, 14.5 * l0), Vec<2>(0.0, 50.0)); // flying out of the top
+  cloud.add(ParticleKind::fluid, l0, 1000, Vec<2>(10 * l0, 14.5 * l0),
+            Vec<2>(0.0, 50.0)); // flying out of the top
   MpsStep step(settings_for(l0), cloud);
   const StepReport r = step.advance(cloud, 1e-3, 0, 0.0);
   CHECK(r.escaped == 1);
   CHECK(step.hydrodynamic_acceleration().size() == cloud.size());
   CHECK(step.reference().n0.size() == cloud.size());
-  CHECK(cloud.kind.back() == ParticleKind::soil); // the grain is still there, its acceleration at the same index
+  CHECK(cloud.kind.back() ==
+        ParticleKind::soil); // the grain is still there, its acceleration at the same index
   CHECK(step.hydrodynamic_acceleration().back().y() < 0.0);
 }

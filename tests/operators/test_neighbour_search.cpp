@@ -1,5 +1,5 @@
-// Neighbour search against brute force: one size, two sizes (ratio 5 and 10), 2D and 3D, particles on cell
-// borders, uniform and averaged radii. The neighbour sets must be identical.
+// Neighbour search against brute force: one size, two sizes (ratio 5 and 10), 2D and 3D, particles
+// on cell borders, uniform and averaged radii. The neighbour sets must be identical.
 #include "operators/averaged_radius.hpp"
 #include "operators/length_ratio_weight.hpp"
 #include "operators/neighbour_list.hpp"
@@ -17,8 +17,8 @@ using namespace mpslab;
 namespace {
 
 template <int D>
-ParticleCloud<D> random_cloud(std::size_t n, double small, double ratio, double large_fraction, unsigned seed,
-                              bool on_cell_borders) {
+ParticleCloud<D> random_cloud(std::size_t n, double small, double ratio, double large_fraction,
+                              unsigned seed, bool on_cell_borders) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   ParticleCloud<D> cloud;
@@ -28,7 +28,8 @@ ParticleCloud<D> random_cloud(std::size_t n, double small, double ratio, double 
     for (int k = 0; k < D; ++k) {
       x[k] = u(rng) * box;
       // Snap some coordinates onto multiples of the radius (cell borders of the uniform grid).
-      if (on_cell_borders && i % 3 == 0) x[k] = std::round(x[k] / (2.1 * small)) * 2.1 * small;
+      if (on_cell_borders && i % 3 == 0)
+        x[k] = std::round(x[k] / (2.1 * small)) * 2.1 * small;
     }
     const double L = u(rng) < large_fraction ? small * ratio : small;
     cloud.add(ParticleKind::fluid, L, 1000.0, x);
@@ -42,7 +43,8 @@ std::set<std::pair<int, int>> brute_force(const ParticleCloud<D>& cloud, const N
   const double re = std::max(p.re_n, p.re_lap);
   for (std::size_t i = 0; i < cloud.size(); ++i)
     for (std::size_t j = 0; j < cloud.size(); ++j) {
-      if (i == j) continue;
+      if (i == j)
+        continue;
       const double d = (cloud.position[j] - cloud.position[i]).norm();
       if (d > 0.0 && d < R::radius(re, cloud.diameter[i], cloud.diameter[j], p.l0))
         out.emplace(static_cast<int>(i), j);
@@ -68,17 +70,30 @@ void check_against_brute_force(const ParticleCloud<D>& cloud, const NeighbourPar
 
 } // namespace
 
-TEMPLATE_TEST_CASE("neighbour search equals brute force", "[neighbours]", UniformRadius, AveragedRadius) {
+TEMPLATE_TEST_CASE("neighbour search equals brute force", "[neighbours]", UniformRadius,
+                   AveragedRadius) {
   const NeighbourParams p{2.1, 3.1, 0.01};
-  SECTION("2D one size") { check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 1.0, 0.0, 1, false), p); }
+  SECTION("2D one size") {
+    check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 1.0, 0.0, 1, false), p);
+  }
   SECTION("2D one size, on cell borders") {
     check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 1.0, 0.0, 2, true), p);
   }
-  SECTION("2D ratio 5") { check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 5.0, 0.05, 3, true), p); }
-  SECTION("2D ratio 10") { check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 10.0, 0.02, 4, true), p); }
-  SECTION("3D one size") { check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 1.0, 0.0, 5, true), p); }
-  SECTION("3D ratio 5") { check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 5.0, 0.05, 6, false), p); }
-  SECTION("3D ratio 10") { check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 10.0, 0.02, 7, true), p); }
+  SECTION("2D ratio 5") {
+    check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 5.0, 0.05, 3, true), p);
+  }
+  SECTION("2D ratio 10") {
+    check_against_brute_force<TestType>(random_cloud<2>(800, 0.01, 10.0, 0.02, 4, true), p);
+  }
+  SECTION("3D one size") {
+    check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 1.0, 0.0, 5, true), p);
+  }
+  SECTION("3D ratio 5") {
+    check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 5.0, 0.05, 6, false), p);
+  }
+  SECTION("3D ratio 10") {
+    check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 10.0, 0.02, 7, true), p);
+  }
 }
 
 TEST_CASE("stored weights follow the radius and weight policies", "[neighbours]") {
