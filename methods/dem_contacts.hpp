@@ -18,9 +18,9 @@
 #pragma once
 
 #include "methods/dem_parameters.hpp"
-#include "methods/state_archive.hpp"
 #include "methods/dem_soil_members.hpp"
 #include "methods/rigid_groups.hpp"
+#include "methods/state_archive.hpp"
 
 #include <cstddef>
 #include <span>

@@ -76,7 +76,8 @@ public:
 
   const std::vector<RigidBody>& bodies() const { return bodies_; }
   std::vector<SoilBodyRecord> body_records() const;
-  // The whole integrator state (bodies, members, contact history, loads, counters), for checkpoints.
+  // The whole integrator state (bodies, members, contact history, loads, counters), for
+  // checkpoints.
   void save(StateWriter& out) const;
   void load(StateReader& in);
   template <class Archive, class Integrator>

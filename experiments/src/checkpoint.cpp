@@ -15,26 +15,19 @@ constexpr std::uint32_t version = 1;
 
 } // namespace
 
-void save_cloud(StateWriter& out, const ParticleCloud<2>& c) {
-  out.put(c.kind);
-  out.put(c.diameter);
-  out.put(c.density);
-  out.put(c.position);
-  out.put(c.velocity);
-  out.put(c.pressure);
-  out.put(c.angular_velocity);
-  out.put(c.group);
+// Every array of the cloud, in one list for both directions.
+template <class Archive, class Cloud>
+void cloud_fields(Archive& a, Cloud& c) {
+  a.io(c.kind, c.diameter, c.density, c.position, c.velocity, c.pressure, c.angular_velocity,
+       c.group);
 }
 
-void load_cloud(StateReader& in, ParticleCloud<2>& c) {
-  in.get(c.kind);
-  in.get(c.diameter);
-  in.get(c.density);
-  in.get(c.position);
-  in.get(c.velocity);
-  in.get(c.pressure);
-  in.get(c.angular_velocity);
-  in.get(c.group);
+void save_cloud(StateWriter& out, const ParticleCloud<2>& cloud) {
+  cloud_fields(out, cloud);
+}
+
+void load_cloud(StateReader& in, ParticleCloud<2>& cloud) {
+  cloud_fields(in, cloud);
 }
 
 void write_checkpoint(const std::string& path, const RunConfig& config, const StateWriter& state) {
