@@ -99,16 +99,17 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
     double moved = 0.0;
     for (std::size_t i = 0; i < n; ++i)
       moved = std::max(moved, (cloud.position[i] - r_start_[i]).norm());
-    NeighbourParams exact = ops.neighbours;
+    // A fresh search stores the weights at r* already; otherwise the stored pairs are re-weighted.
     report.neighbour_rebuilt = moved > 0.5 * ops.neighbours.skin;
     if (report.neighbour_rebuilt)
-      build_neighbour_list<2>(ops.radius, ops.weight, cloud, exact, list_);
-    std::visit(
-        [&](const auto& r, const auto& s) {
-          refresh_neighbour_list<std::remove_cvref_t<decltype(r)>,
-                                 std::remove_cvref_t<decltype(s)>>(cloud, exact, list_);
-        },
-        ops.radius, ops.weight);
+      build_neighbour_list<2>(ops.radius, ops.weight, cloud, ops.neighbours, list_);
+    else
+      std::visit(
+          [&](const auto& r, const auto& s) {
+            refresh_neighbour_list<std::remove_cvref_t<decltype(r)>,
+                                   std::remove_cvref_t<decltype(s)>>(cloud, ops.neighbours, list_);
+          },
+          ops.radius, ops.weight);
   }
   pressure_phase(cloud, dt, report, step, time);
   correction_phase(cloud, dt);
