@@ -86,6 +86,24 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
     Stopwatch watch(times_.neighbours);
     build_neighbour_list<2>(ops.radius, ops.weight, cloud, ops.neighbours, list_);
   }
+  const bool pore = std::visit([](const auto& s) { return s.pore; }, settings_.soil_pressure);
+  if (pore) {
+    // Soil rows, and wall rows with soil in range, measure their density error against the start
+    // of the step (soil_pressure.hpp).
+    Stopwatch watch(times_.assembly);
+    n_start_.assign(n, 0.0);
+    mpslab::number_density<2>(list_, n_start_);
+    own_reference_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      own_reference_[i] = cloud.kind[i] == ParticleKind::soil;
+      if (cloud.kind[i] == ParticleKind::wall)
+        for (const auto& pair : list_.of(i))
+          if (pair.w_n > 0.0 && cloud.kind[pair.j] == ParticleKind::soil) {
+            own_reference_[i] = 1;
+            break;
+          }
+    }
+  }
   explicit_phase(cloud, dt);
   {
     Stopwatch watch(times_.collision);
@@ -118,7 +136,7 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
   a_hydro_.assign(n, Vec<2>::Zero());
   for (std::size_t i = 0; i < n; ++i)
     if (cloud.kind[i] == ParticleKind::soil) {
-      a_hydro_[i] = (cloud.velocity[i] - u_start_[i]) / dt;
+      a_hydro_[i] = (cloud.velocity[i] - u_start_[i]) / dt + a_explicit_[i];
       cloud.velocity[i] = u_start_[i];
       cloud.position[i] = r_start_[i];
     }
@@ -143,9 +161,17 @@ void MpsStep::explicit_phase(ParticleCloud<2>& cloud, double dt) {
       },
       settings_.operators.laplacian);
   const Vec<2> g(0.0, -settings_.gravity);
+  // Under pore_pressure the soil keeps its DEM velocity in the PPE; its explicit acceleration goes
+  // to DEM with the pressure part (soil_pressure.hpp).
+  const bool pore = std::visit([](const auto& s) { return s.pore; }, settings_.soil_pressure);
+  a_explicit_.assign(n, Vec<2>::Zero());
   for_each_particle(n, [&](std::size_t i) {
     if (!takes_acceleration(cloud.kind[i])) {
       cloud.velocity[i].setZero();
+      return;
+    }
+    if (pore && cloud.kind[i] == ParticleKind::soil) {
+      a_explicit_[i] = lap_u_[i] + g;
       return;
     }
     cloud.velocity[i] += dt * (lap_u_[i] + g);
@@ -187,8 +213,11 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
     system_.symmetry = symmetry_;
     std::visit(
         [&](const auto& constraint, const auto& density) {
+          const bool pore =
+              std::visit([](const auto& s) { return s.pore; }, settings_.soil_pressure);
           auto source = [&](std::size_t i) {
-            return constraint.source(dt, n_[i], ref_.n0[i], div_[i]);
+            const bool own = pore && own_reference_[i];
+            return constraint.source(dt, n_[i], own ? n_start_[i] : ref_.n0[i], div_[i]);
           };
           auto factor = [&](std::size_t i, std::size_t j) {
             return density.factor(cloud.density, i, j);

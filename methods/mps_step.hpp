@@ -4,13 +4,13 @@
 //
 //   1. neighbour list at r^n (with a skin, refreshed at r* later: built once per step, shared by
 //   every operator)
-//   2. explicit: u* = u + dt (nu_ij-weighted lap u + g) for fluid and soil; r* = r + dt u* for
-//   fluid only
+//   2. explicit: u* = u + dt (nu_ij-weighted lap u + g) for fluid (and for soil under the
+//   `mixture` soil-pressure policy; soil_pressure.hpp); r* = r + dt u* for fluid only
 //   3. collision (policy), free-surface test on r*, PPE assembly with the constraint as source,
 //   solve
 //   4. correction u = u* - (dt / rho_i) grad p, r = r* + dt (u - u*) for fluid
-//   5. soil: the hydrodynamic acceleration a_h = (u - u^n) / dt is kept for the soil integrator,
-//   which alone moves
+//   5. soil: the hydrodynamic acceleration a_h = (u - u^n) / dt (+ g + nu lap u under
+//   `pore_pressure`) is kept for the soil integrator, which alone moves
 //      soil particles (soil velocities and positions are restored here).
 // Each phase visits its own policy variant once; no template spans all axes (design.md "Policies").
 #pragma once
@@ -43,6 +43,7 @@ struct MpsSettings {
   PpeDensityPolicy ppe_density = PairAverageDensity{};
   NegativePressurePolicy negative_pressure = ClampNegativePressure{};
   EscapePolicy escape = RemoveEscaped{};
+  SoilPressurePolicy soil_pressure = PorePressureSoil{};
   LinearSolverSettings solver;
   bool warm_start = true;
   bool stop_on_solver_failure = true;
@@ -111,10 +112,9 @@ private:
   ReferenceValues ref_;
   NeighbourList<2> list_;
   PpeSystem system_;
-  std::vector<double> n_, div_, lap_coefficient_;
-  std::vector<char> surface_;
-  std::vector<Vec<2>> u_start_, r_start_, lap_u_, grad_p_, a_hydro_, soil_u_;
-  std::vector<Angular<2>> soil_omega_;
+  std::vector<double> n_, n_start_, div_, lap_coefficient_;
+  std::vector<char> surface_, own_reference_;
+  std::vector<Vec<2>> u_start_, r_start_, lap_u_, grad_p_, a_hydro_, a_explicit_;
   PhaseTimes times_;
 };
 

@@ -55,6 +55,7 @@ RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) :
                           {"collision", p.collision},
                           {"ppe_density", p.ppe_density},
                           {"negative_pressure", p.negative_pressure},
+                          {"soil_pressure", p.soil_pressure},
                           {"re_n", p.re_n},
                           {"re_lap", p.re_lap}};
 }

@@ -57,6 +57,7 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
   s.ppe_density = choose<PpeDensityPolicy>("ppe_density", p.ppe_density);
   s.negative_pressure = choose<NegativePressurePolicy>("negative_pressure", p.negative_pressure);
   s.escape = choose<EscapePolicy>("escape", p.escape);
+  s.soil_pressure = choose<SoilPressurePolicy>("soil_pressure", p.soil_pressure);
 
   s.solver.name = c.solver.name;
   s.solver.tolerance = c.solver.tolerance;

@@ -1,0 +1,38 @@
+// How soil particles enter the pressure Poisson equation (method.md sections 3.5 and 5; a choice
+// the seed leaves open, made here after the dry-pile failures of issue 6):
+//
+//   pore_pressure (default): the PPE carries the pore-water pressure only; the soil skeleton's
+//     weight and its contact (effective) stresses belong to DEM. A soil particle's velocity in the
+//     PPE source is its DEM velocity u^n (gravity is not added in the prediction), and the density
+//     error of a soil row, and of a wall row with soil within its radius, is measured against its
+//     own number density at the start of the step,
+//       s_i = -(gamma / dt^2) (n*_i - n^n_i) / n^n_i,
+//     so only the fluid's motion around a grain is a source, not how grains happen to be packed
+//     (on each other or on the floor). Fluid rows keep the reference n0.
+//     The hydrodynamic acceleration handed to DEM is g + nu_mix lap u - grad p / rho_s.
+//   mixture: soil predicted like fluid, u* = u^n + dt (g + nu_mix lap u), density error against
+//     the immersed reference n0 (first implementation): the PPE then also tries to hold up a
+//     resting pile and to keep grains nested closer than the fluid lattice apart, which
+//     duplicates the DEM contact forces (a dry pile is kicked at the release; 22 kPa under the
+//     pile in the first step of the seed case).
+#pragma once
+
+#include <string_view>
+
+namespace mpslab {
+
+struct PorePressureSoil {
+  static constexpr std::string_view name = "pore_pressure";
+  static constexpr std::string_view description =
+      "PPE holds pore pressure only: soil at its DEM velocity, density error vs its start-of-step n";
+  static constexpr bool pore = true;
+};
+
+struct MixtureSoil {
+  static constexpr std::string_view name = "mixture";
+  static constexpr std::string_view description =
+      "soil predicted with gravity like fluid, density error vs its immersed reference n0";
+  static constexpr bool pore = false;
+};
+
+} // namespace mpslab
