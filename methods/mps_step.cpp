@@ -45,6 +45,17 @@ MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
   NeighbourParams exact = settings_.operators.neighbours;
   exact.skin = 0.0;
   ref_ = reference_values<2>(settings_.operators.radius, settings_.operators.weight, cloud, exact);
+  // A particle that sees nothing on its reference arrangement has no operators (its n0 divides):
+  // a grain much larger than l0 under the uniform radius, whose fluid starts beyond re_n l0.
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.kind[i] != ParticleKind::dummy && !(ref_.n0[i] > 0.0 && ref_.n0_lap[i] > 0.0))
+      throw std::invalid_argument(fmt::format(
+          "policies.radius = '{}': {} particle {} of diameter {:g} m has a zero reference number "
+          "density (no lattice point of its immersed reference arrangement within re_n or re_lap "
+          "times its pair radius); expected radius = 'averaged' for particles this much larger "
+          "than l0 = {:g} m",
+          std::visit([](const auto& r) { return std::string(r.name); }, settings_.operators.radius),
+          to_string(cloud.kind[i]), i, cloud.diameter[i], settings_.operators.neighbours.l0));
 }
 
 void MpsStep::remove_particles(const std::vector<char>& removed) {
