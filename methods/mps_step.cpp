@@ -304,18 +304,25 @@ std::size_t MpsStep::remove_escaped(ParticleCloud<2>& cloud, long step, double t
       continue;
     const Vec<2>& x = cloud.position[i];
     const bool beside_walls = x.y() < t.height && x.y() > -t.wall_thickness;
-    // Inside a wall: past the inner face by more than half a particle, below the top of the wall.
+    // Behind the first wall layer (below the top of the wall): past the inner face by more than
+    // one spacing, i.e. half a spacing beyond the centres of the first row of wall particles. A
+    // splash that dents the first layer (centre up to l0 past the face) is pushed back by the wall
+    // pressure and is not a fault (the first check, half a spacing, stopped seed runs on dents of
+    // 0.503-0.6 l0 that the water-only runs survive).
     const bool in_wall =
         beside_walls &&
-        ((x.x() < -0.5 * l0 && x.x() > -t.wall_thickness) ||
-         (x.x() > t.width + 0.5 * l0 && x.x() < t.width + t.wall_thickness) ||
-         (x.y() < -0.5 * l0 && x.x() > -t.wall_thickness && x.x() < t.width + t.wall_thickness));
+        ((x.x() < -l0 && x.x() > -t.wall_thickness) ||
+         (x.x() > t.width + l0 && x.x() < t.width + t.wall_thickness) ||
+         (x.y() < -l0 && x.x() > -t.wall_thickness && x.x() < t.width + t.wall_thickness));
     if (in_wall)
       throw StepFault(fmt::format(
           "step {} t = {:.6g} s: fluid particle {} passed into a wall at ({:.6g}, {:.6g})", step,
           time, i, x.x(), x.y()));
-    const bool outside =
-        x.x() < -outer || x.x() > t.width + outer || x.y() < -outer || x.y() > t.height + t.margin;
+    // Left the domain, or left the tank over the top of a wall (above it and beyond its inner
+    // face: from there it can only fall onto the wall or outside the tank).
+    const bool over_wall = x.y() >= t.height && (x.x() < 0.0 || x.x() > t.width);
+    const bool outside = over_wall || x.x() < -outer || x.x() > t.width + outer ||
+                         x.y() < -outer || x.y() > t.height + t.margin;
     if (!outside)
       continue;
     if (std::visit([](const auto& e) { return e.fault; }, settings_.escape))

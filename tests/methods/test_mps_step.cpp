@@ -10,21 +10,26 @@ using namespace mpslab;
 
 namespace {
 
-// A water block on a floor of wall and dummy rows, with one soil grain in the water.
+// A water block in a tank, with one soil particle of fluid size (a group
+// member) in the water at a lattice point. (A 2 l0 grain cut into the lattice here once made this
+// test pass for a wrong reason: under the uniform radius its reference n0 is 0.2 against an actual
+// 2.6, and that source alone pressurised the block.)
 ParticleCloud<2> block_with_grain(double l0) {
+  // A tank 20 l0 wide and 12 l0 high: one wall layer (pressure unknowns), two dummy layers.
   ParticleCloud<2> cloud;
-  for (int j = -3; j < 0; ++j)
-    for (int i = -3; i < 23; ++i)
-      cloud.add(j == -1 ? ParticleKind::wall : ParticleKind::dummy, l0, 1000,
-                Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
-  for (int j = 0; j < 10; ++j)
-    for (int i = 0; i < 20; ++i) {
-      const Vec<2> x((i + 0.5) * l0, (j + 0.5) * l0);
-      if ((x - Vec<2>(10 * l0, 5 * l0)).norm() < 1.5 * l0)
+  for (int j = -3; j < 12; ++j)
+    for (int i = -3; i < 23; ++i) {
+      if (j >= 0 && i >= 0 && i < 20)
         continue;
-      cloud.add(ParticleKind::fluid, l0, 1000, x);
+      const bool wall = j == -1 ? i >= -1 && i <= 20 : (i == -1 || i == 20) && j >= -1;
+      cloud.add(wall ? ParticleKind::wall : ParticleKind::dummy, l0, 1000,
+                Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
     }
-  cloud.add(ParticleKind::soil, 2 * l0, 2650, Vec<2>(10 * l0, 5 * l0));
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 20; ++i)
+      if (i != 10 || j != 5)
+        cloud.add(ParticleKind::fluid, l0, 1000, Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
+  cloud.add(ParticleKind::soil, l0, 2650, Vec<2>(10.5 * l0, 5.5 * l0));
   return cloud;
 }
 
@@ -92,4 +97,25 @@ TEST_CASE("an escaped particle leaves every per-particle array aligned", "[mps_s
   CHECK(cloud.kind.back() ==
         ParticleKind::soil); // the grain is still there, its acceleration at the same index
   CHECK(step.hydrodynamic_acceleration().back().y() < 0.0);
+}
+
+TEST_CASE("walls: a dent is no fault, a particle behind the first layer is, over the top escapes",
+          "[mps_step]") {
+  const double l0 = 0.01; // tank 20 l0 x 12 l0 (settings_for)
+  // One fluid particle alone (no pressure, no wall particles): only the tank bounds decide.
+  auto one_step = [&](const Vec<2>& x) {
+    ParticleCloud<2> cloud;
+    cloud.add(ParticleKind::fluid, l0, 1000, x);
+    MpsStep step(settings_for(l0), cloud);
+    return step.advance(cloud, 1e-4, 0, 0.0);
+  };
+  // Centre 0.7 l0 past the right wall's inner face: a dent in the first wall layer.
+  CHECK(one_step(Vec<2>(20.7 * l0, 8 * l0)).escaped == 0);
+  // 1.2 l0 past it: behind the first layer.
+  CHECK_THROWS_AS(one_step(Vec<2>(21.2 * l0, 8 * l0)), StepFault);
+  CHECK_THROWS_AS(one_step(Vec<2>(-1.2 * l0, 8 * l0)), StepFault);
+  // Above the top of the right wall, beyond its inner face: left the tank over the wall.
+  CHECK(one_step(Vec<2>(20.5 * l0, 12.2 * l0)).escaped == 1);
+  // Above the top but inside the tank: still in the tank.
+  CHECK(one_step(Vec<2>(19.5 * l0, 12.2 * l0)).escaped == 0);
 }
