@@ -28,6 +28,8 @@ add_test(NAME "cli: exit codes and messages" COMMAND bash ${CMAKE_CURRENT_SOURCE
          $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})
 add_test(NAME "cli: sweeps (run, resume, shards, bad input)" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep.sh
          $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})
+add_test(NAME "cli: ablation main-effects report on a tiny sweep"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_ablation_report.sh $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME "experiments: seed comparison report pipeline"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_seed_comparison_report.sh $<TARGET_FILE:mpslab>

@@ -51,7 +51,7 @@ def reason_kind(reason):
 
 def write_csv(path, table):
     with open(path, "w", newline="") as f:
-        w = csv.writer(f)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(["metric", "axis", "rank", "spread", "relative_spread", "values_with_data", "per_value_means"])
         rank, last = 0, None
         for m, axis, per, spread, rel in table:
@@ -70,8 +70,11 @@ def markdown(sweep, table, metrics, a):
     lines = ["# Main effects: %s" % sweep.folder.name, ""]
     if a.note:
         lines += ["**%s**" % a.note, ""]
-    lines += ["- Runs: %d with a summary%s; %d completed, %d failed." % (
-        len(rows), " of %d in the plan" % plan if plan else "", done, len(rows) - done),
+    if sweep.where:
+        lines += ["Only the runs with %s." % ", ".join("`%s` = %s" % w for w in sweep.where), ""]
+    capped = sum(r["capped"] == "1" for r in rows)
+    lines += ["- Runs: %d with a summary%s; %d completed (reached time.end), %d capped by time.max_steps, %d failed." % (
+        len(rows), " of %d in the plan" % plan if plan else "", done, capped, len(rows) - done - capped),
         "- Time: %.0f s of run wall time in total (sum of summary.json `wall_time_s`, %.1f min; one thread per run"
         " so about as many core-minutes), %.1f s mean, %.1f s max per run." % (
             total, total / 60, total / max(1, len(rows)), max([x for x in wall if math.isfinite(x)] or [0]))]
@@ -85,7 +88,7 @@ def markdown(sweep, table, metrics, a):
         ", ".join("`%s` (%d values)" % (x, len(sweep.values(x))) for x in sweep.varied_axes()) or "none",
         ", ".join("`%s` = %s" % kv for kv in fixed.items()) or "none"))
     lines += ["", "Per axis value, the mean over the runs with that value (failed runs included where the metric "
-              "exists); spread = max - min of those means, relative = spread / |mean over all runs|.", "",
+              "exists; a run that made no step counts only in completed, capped, simulated_time, steps, wall_time_s and counts); spread = max - min of those means, relative = spread / |mean over all runs|.", "",
               "## Axis that moves each metric most", "",
               "| metric | top axis | spread | relative | 2nd axis | spread | relative |", "|---|---|---|---|---|---|---|"]
     for m in metrics:
@@ -95,13 +98,14 @@ def markdown(sweep, table, metrics, a):
             cells += ["`%s`" % e[1], fmt(e[3]), fmt(e[4])]
         cells += [""] * (6 - len(cells))
         lines.append("| %s | %s |" % (m, " | ".join(cells)))
-    lines += ["", "## Runs completed per axis value", "", "| axis | value | runs | completed | failed |",
-              "|---|---|---|---|---|"]
+    lines += ["", "## Runs completed per axis value", "", "| axis | value | runs | completed | capped | failed |",
+              "|---|---|---|---|---|---|"]
     for axis in sweep.varied_axes():
         for v in sweep.values(axis):
             sel = [r for r in rows if r[axis] == v]
             ok = sum(r["completed"] == "1" for r in sel)
-            lines.append("| %s | %s | %d | %d | %d |" % (axis, v, len(sel), ok, len(sel) - ok))
+            cap = sum(r["capped"] == "1" for r in sel)
+            lines.append("| %s | %s | %d | %d | %d | %d |" % (axis, v, len(sel), ok, cap, len(sel) - ok - cap))
     lines += ["", "## Per-value means", ""]
     for m in metrics:
         lines += ["### %s" % m, "", "| axis | per-value mean (runs with data) | spread | relative |", "|---|---|---|---|"]
@@ -109,7 +113,7 @@ def markdown(sweep, table, metrics, a):
             cells = ", ".join("%s: %s (%d)" % (v, fmt(x), n) for v, (x, n) in e[2].items())
             lines.append("| %s | %s | %s | %s |" % (short(e[1]), cells, fmt(e[3]), fmt(e[4])))
         lines.append("")
-    kinds = Counter(reason_kind(r.get("reason", "")) for r in rows if r["completed"] != "1")
+    kinds = Counter(reason_kind(r.get("reason", "")) for r in rows if r["status"] == "failed")
     if kinds:
         lines += ["## Failure reasons (numbers removed)", "", "| runs | reason |", "|---|---|"]
         lines += ["| %d | %s |" % (n, k.replace("|", "/")) for k, n in kinds.most_common()]
@@ -124,11 +128,14 @@ def main():
     ap.add_argument("--note", help="a line shown in bold at the top (e.g. REDUCED: shard 1/7)")
     ap.add_argument("--command", help="the command that made the sweep, quoted in the report")
     ap.add_argument("--elapsed", help="the sweep's wall-clock time, quoted in the report")
+    ap.add_argument("--where", action="append", default=[],
+                    help="AXIS=VALUE: only the runs with that value (repeatable), e.g. a balanced subset")
     ap.add_argument("--no-plot", action="store_true", help="do not write metric_vs_param.png")
     ap.add_argument("--x", help="metric_vs_param.png: axis on the horizontal (see metric_vs_param.py)")
     ap.add_argument("--group", help="metric_vs_param.png: one line per value of this axis")
     a = ap.parse_args()
     sweep = Sweep(a.sweep)
+    sweep.restrict([tuple(w.split("=", 1)) for w in a.where])
     out = Path(a.out) if a.out else HERE / sweep.folder.name
     out.mkdir(parents=True, exist_ok=True)
     metrics = sweep.metrics(a.metrics.split(",") if a.metrics else None)
@@ -140,7 +147,7 @@ def main():
     print(out / "main_effects.md")
     if not a.no_plot:
         import metric_vs_param
-        print(metric_vs_param.plot(sweep, metrics, out / "metric_vs_param.png", a.x, a.group))
+        print(metric_vs_param.plot(sweep, metrics, out / "metric_vs_param.png", a.x, a.group, sweep.where))
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 
 Fed by the ablation sweeps (experiments/ablation/*.sweep.toml, run with `mpslab sweep`), or any sweep folder; also
 called by main_effects.py. Reads only the sweep folder's results.csv. Each point is the mean over the runs with that
-x and group value (the other axes averaged; failed runs included where the metric exists), with its run count.
+x and group value (the other axes averaged; failed runs included where the metric exists).
 
     reports/ablation/metric_vs_param.py SWEEP_OUT_DIR [--out PNG] [--x AXIS] [--group AXIS] [--where AXIS=VALUE ...]
 """
@@ -78,7 +78,7 @@ def plot(sweep, metrics, path, x=None, group=None, where=()):
     for ax in list(axes.flat)[len(metrics):]:
         ax.axis("off")
     handles, labels = axes.flat[0].get_legend_handles_labels()
-    title = "%s: mean per %s%s" % (sweep.folder.name, short(x), ", one line per %s" % short(group) if group else "")
+    title = "%s: mean per %s%s" % (sweep.folder.name, short(x), ", one line per %s" % group if group else "")
     if where:
         title += " (%s)" % ", ".join("%s=%s" % (short(k), v) for k, v in where)
     fig.suptitle(title, fontsize=10)
@@ -100,7 +100,8 @@ def main():
     a = ap.parse_args()
     sweep = Sweep(a.sweep)
     where = [tuple(w.split("=", 1)) for w in a.where]
-    for k, v in where + [(a.x, None), (a.group, None)]:
+    sweep.restrict(where)
+    for k in (a.x, a.group):
         if k is not None and k not in sweep.axes:
             ap.error("%s is not a swept key (%s)" % (k, ", ".join(sweep.axes)))
     metrics = sweep.metrics(a.metrics.split(",") if a.metrics else None)

@@ -6,21 +6,30 @@ import csv
 import json
 import math
 import re
+import tomllib
 from pathlib import Path
 
 # The scalar metrics a report looks at by default (those present in results.csv are used), in this order.
-# "completed" is 1 for a run whose status is completed, else 0: its per-value mean is the fraction of runs completed.
+# "completed" is 1 for a run whose status is completed and that reached time.end, else 0: its per-value mean is the
+# fraction of runs completed. "capped" is 1 for a run stopped by time.max_steps before time.end (status completed).
 DEFAULT_METRICS = [
-    "completed", "simulated_time", "steps", "wall_time_s", "timing.us_per_particle_step", "ppe.iterations_mean",
+    "completed", "capped", "simulated_time", "steps", "wall_time_s", "timing.us_per_particle_step", "ppe.iterations_mean",
     "validation.martin_moyce_rms_rel_error", "validation.martin_moyce_shifted_rms_rel_error",
     "validation.volume_drift", "validation.area_drift", "validation.hydrostatic_probe_mean_rel_error",
     "escaped", "soil.peak_kinetic_energy", "soil.centroid_travel_m", "soil.settle_time_s",
-    "soil.max_relative_overlap",
+    "soil.max_relative_overlap", "soil.settled",
 ]
+
+
+# Kept for a run that made no step (e.g. a solver refusing the matrix at the first solve); its other metrics
+# (us per particle-step of zero steps, PPE figures, validation of the initial state) are set to nan; counts.* stay.
+RUN_LEVEL = {"completed", "capped", "simulated_time", "steps", "wall_time_s"}
 
 
 def number(text):
     """A results.csv cell as a float (nan for empty, nan, non-numeric)."""
+    if text in ("true", "false"):
+        return 1.0 if text == "true" else 0.0
     try:
         x = float(text)
     except (TypeError, ValueError):
@@ -37,6 +46,7 @@ class Sweep:
 
     def __init__(self, folder):
         self.folder = Path(folder)
+        self.where = []
         with open(self.folder / "results.csv", newline="") as f:
             reader = csv.DictReader(f)
             self.columns = reader.fieldnames or []
@@ -50,9 +60,35 @@ class Sweep:
         for run_part, axis in zip(self.rows[0]["run"].split(","), self.axes):
             if run_part.split("=")[0] != short(axis).replace("/", "_"):
                 raise SystemExit("%s: cannot tell swept keys from metrics (%s vs %s)" % (folder, run_part, axis))
+        self.metric_columns = ["completed", "capped"] + [c for c in self.columns[2 + n_axes:] if c != "reason"]
         for row in self.rows:
+            end = self.end_time(row["run"])
+            capped = row.get("status") == "completed" and number(row.get("simulated_time")) < end * (1 - 1e-6)
+            row["capped"] = "1" if capped else "0"
+            if capped:
+                row["status"] = "capped"
             row["completed"] = "1" if row.get("status") == "completed" else "0"
-        self.metric_columns = ["completed"] + [c for c in self.columns[2 + n_axes:] if c != "reason"]
+            if number(row.get("steps")) == 0:  # refused at the first step: its timings and figures mean nothing
+                for c in self.metric_columns:
+                    if c not in RUN_LEVEL and not c.startswith("counts."):
+                        row[c] = "nan"
+
+    def end_time(self, run):
+        """time.end of one run, from its resolved.toml (nan if unreadable)."""
+        try:
+            return float(tomllib.loads((self.folder / run / "resolved.toml").read_text())["time"]["end"])
+        except (OSError, KeyError, ValueError, tomllib.TOMLDecodeError):
+            return math.nan
+
+    def restrict(self, where):
+        """Keep only the rows with axis == value for every (axis, value) of `where`."""
+        for axis, value in where:
+            if axis not in self.axes:
+                raise SystemExit("%s is not a swept key (%s)" % (axis, ", ".join(self.axes)))
+            if value not in self.values(axis):
+                raise SystemExit("%s = %s: no such value (%s)" % (axis, value, ", ".join(self.values(axis))))
+        self.rows = [r for r in self.rows if all(r[a] == v for a, v in where)]
+        self.where = list(where)
 
     def varied_axes(self):
         """Swept keys with more than one value among the rows (a single-value key is a fixed setting)."""
@@ -72,13 +108,19 @@ class Sweep:
         return seen
 
     def metrics(self, wanted=None):
-        """Numeric metric columns with at least one finite value: `wanted` in its order, or DEFAULT_METRICS."""
+        """Numeric metric columns with a finite value: `wanted` in its order, or the DEFAULT_METRICS that vary."""
         names = wanted or [m for m in DEFAULT_METRICS if m in self.metric_columns]
         missing = [m for m in names if m not in self.metric_columns]
         if missing:
             raise SystemExit("not in results.csv: %s (columns: %s)" % (", ".join(missing),
                                                                       ", ".join(self.metric_columns)))
-        return [m for m in names if any(math.isfinite(number(r[m])) for r in self.rows)]
+        out = []
+        for m in names:
+            finite = {number(r[m]) for r in self.rows} - {math.nan}
+            finite = {x for x in finite if math.isfinite(x)}
+            if finite and (wanted or len(finite) > 1):  # a default metric that never changes is left out
+                out.append(m)
+        return out
 
     def plan_count(self):
         """Runs in the sweep's plan, from results.md ("N runs in the plan"); None without results.md."""
