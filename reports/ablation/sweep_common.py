@@ -73,12 +73,17 @@ class Sweep:
                     if c not in RUN_LEVEL and not c.startswith("counts."):
                         row[c] = "nan"
 
-    def end_time(self, run):
-        """time.end of one run, from its resolved.toml (nan if unreadable)."""
+    def resolved(self, run, key):
+        """The value of section.key in one run's resolved.toml (None if unreadable): what the run really used."""
+        section, name = key.split(".", 1)
         try:
-            return float(tomllib.loads((self.folder / run / "resolved.toml").read_text())["time"]["end"])
+            return tomllib.loads((self.folder / run / "resolved.toml").read_text())[section][name]
         except (OSError, KeyError, ValueError, tomllib.TOMLDecodeError):
-            return math.nan
+            return None
+
+    def end_time(self, run):
+        end = self.resolved(run, "time.end")
+        return float(end) if isinstance(end, (int, float)) else math.nan
 
     def restrict(self, where):
         """Keep only the rows with axis == value for every (axis, value) of `where`."""
@@ -95,7 +100,16 @@ class Sweep:
         return [a for a in self.axes if len(self.values(a)) > 1]
 
     def fixed_axes(self):
-        return {a: self.values(a)[0] for a in self.axes if len(self.values(a)) == 1}
+        """{axis: value} of the single-value axes; "V in the sweep, W used" when the runs' resolved.toml differ
+        (an extra --set on the sweep command line overrode the sweep file)."""
+        out = {}
+        for a in self.axes:
+            if len(self.values(a)) == 1:
+                v = self.values(a)[0]
+                used = self.resolved(self.rows[0]["run"], a)
+                out[a] = v if used is None or number(v) == used or str(used) == v else "%s in the sweep, %s used" % (
+                    v, used)
+        return out
 
     def values(self, axis):
         """The distinct values of one axis, numeric ones in numeric order, others in order of appearance."""
