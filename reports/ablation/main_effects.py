@@ -133,6 +133,7 @@ def main():
     ap.add_argument("--no-plot", action="store_true", help="do not write metric_vs_param.png")
     ap.add_argument("--x", help="metric_vs_param.png: axis on the horizontal (see metric_vs_param.py)")
     ap.add_argument("--group", help="metric_vs_param.png: one line per value of this axis")
+    ap.add_argument("--plot-metrics", help="metric_vs_param.png: these metrics (default the table's first 9)")
     a = ap.parse_args()
     sweep = Sweep(a.sweep)
     sweep.restrict([tuple(w.split("=", 1)) for w in a.where])
@@ -147,7 +148,8 @@ def main():
     print(out / "main_effects.md")
     if not a.no_plot:
         import metric_vs_param
-        print(metric_vs_param.plot(sweep, metrics, out / "metric_vs_param.png", a.x, a.group, sweep.where))
+        shown = sweep.metrics(a.plot_metrics.split(",")) if a.plot_metrics else metrics
+        print(metric_vs_param.plot(sweep, shown, out / "metric_vs_param.png", a.x, a.group, sweep.where))
 
 
 if __name__ == "__main__":

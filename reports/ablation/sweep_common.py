@@ -68,6 +68,10 @@ class Sweep:
             if capped:
                 row["status"] = "capped"
             row["completed"] = "1" if row.get("status") == "completed" else "0"
+            if row.get("soil.settled") == "false":  # a settle time of a pile that never settled is no settle time
+                for c in ("soil.settle_time_s", "soil.settle_time_5pct_s", "soil.settle_time_s_std"):
+                    if c in row:
+                        row[c] = "nan"
             if number(row.get("steps")) == 0:  # refused at the first step: its timings and figures mean nothing
                 for c in self.metric_columns:
                     if c not in RUN_LEVEL and not c.startswith("counts."):

@@ -1,0 +1,43 @@
+#!/bin/bash
+# Fed by the ablation sweeps of experiments/ablation/ (run folders in runs/ablation/, git-ignored): rewrites every
+# committed report under reports/ablation/ from those folders. The sweeps themselves were run as below (build
+# d9e74a0, /opt/mpslab-abl/mpslab, one thread per run, nice -n 10, on 2 cores shared with other sessions):
+#   mpslab sweep experiments/ablation/solvers.sweep.toml --out runs/ablation/solvers --jobs 1                   # 167 s
+#   mpslab sweep experiments/ablation/seed_physics.sweep.toml --out runs/ablation/seed_physics_shard1of13 --jobs 1 --shard 1/13   # 389 s
+#   mpslab sweep experiments/ablation/seed_physics.sweep.toml --out runs/ablation/seed_physics_10steps --jobs 1 --set time.max_steps=10   # 155 s
+#   mpslab sweep experiments/ablation/dem_sensitivity.sweep.toml --out runs/ablation/dem_sensitivity_shard1of2 --jobs 1 --shard 1/2
+set -eu
+cd "$(dirname "$0")/../.."
+runs=${1:-runs/ablation}
+me=reports/ablation/main_effects.py
+rev="$(/opt/mpslab-abl/mpslab --version 2>/dev/null || echo 'build d9e74a0')"
+sw="nice -n 10 /opt/mpslab-abl/mpslab sweep experiments/ablation"
+load="--jobs 1, nice -n 10, load average 5-12 from other sessions"
+soil=completed,simulated_time,steps,timing.us_per_particle_step,ppe.iterations_mean,soil.peak_kinetic_energy
+soil=$soil,soil.centroid_travel_m,soil.max_relative_overlap,validation.volume_drift
+
+$me "$runs/solvers" --out reports/ablation/solvers --x particles.l0 --group solver.name \
+  --elapsed "167 s ($load)" --command "$sw/solvers.sweep.toml --out runs/ablation/solvers --jobs 1   # $rev"
+$me "$runs/solvers" --out reports/ablation/solvers/classic_laplacian --where policies.laplacian=classic \
+  --x particles.l0 --group solver.name --command "$me runs/ablation/solvers --where policies.laplacian=classic" \
+  --note "Subset: the classic-Laplacian half (symmetric matrix), where every solver runs: solver x l0 x wall layers, balanced."
+for layers in 1 2; do
+  /usr/bin/python3 reports/dam_break/plot_front.py "$runs"/solvers/wall_layers=$layers,l0=0.005,laplacian=classic,name=*/ \
+    --out reports/ablation/solvers/fronts_a20_wall_layers_$layers.png
+done
+
+$me "$runs/seed_physics_shard1of13" --out reports/ablation/seed_physics/shard1of13 --x policies.constraint \
+  --group policies.free_surface --plot-metrics $soil --elapsed "389 s ($load)" \
+  --command "$sw/seed_physics.sweep.toml --out runs/ablation/seed_physics_shard1of13 --jobs 1 --shard 1/13   # $rev" \
+  --note "REDUCED: shard 1/13 of the 144-run sweep, 12 runs (every value of every axis 3-6 times, not a balanced factorial: per-value means are confounded with the other axes, and one run can dominate a mean)."
+$me "$runs/seed_physics_10steps" --out reports/ablation/seed_physics/first_10_steps --x policies.constraint \
+  --group policies.radius --plot-metrics ${soil/completed/capped} --elapsed "155 s ($load)" \
+  --command "$sw/seed_physics.sweep.toml --out runs/ablation/seed_physics_10steps --jobs 1 --set time.max_steps=10   # $rev" \
+  --note "REDUCED: all 144 combinations, but only their first 10 steps (--set time.max_steps=10, about 10 ms after the release): which combinations can start, and the soil kick of the first steps. capped = survived the 10 steps."
+
+if [ -f "$runs/dem_sensitivity_shard1of2/results.csv" ]; then
+  $me "$runs/dem_sensitivity_shard1of2" --out reports/ablation/dem_sensitivity/shard1of2 --x dem.kn --group dem.friction --plot-metrics $soil \
+    --elapsed "${DEM_ELAPSED:-see the sweep log}" \
+    --command "$sw/dem_sensitivity.sweep.toml --out runs/ablation/dem_sensitivity_shard1of2 --jobs 1 --shard 1/2   # $rev" \
+    --note "REDUCED: shard 1/2 of the 27-run sweep, 14 runs (each value of each axis 4-5 times, not balanced)."
+fi
