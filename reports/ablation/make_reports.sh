@@ -5,7 +5,10 @@
 #   mpslab sweep experiments/ablation/solvers.sweep.toml --out runs/ablation/solvers --jobs 1                   # 167 s
 #   mpslab sweep experiments/ablation/seed_physics.sweep.toml --out runs/ablation/seed_physics_shard1of13 --jobs 1 --shard 1/13   # 389 s
 #   mpslab sweep experiments/ablation/seed_physics.sweep.toml --out runs/ablation/seed_physics_10steps --jobs 1 --set time.max_steps=10   # 155 s
-#   mpslab sweep experiments/ablation/dem_sensitivity.sweep.toml --out runs/ablation/dem_sensitivity --jobs 1 --shard 1/4
+#   mpslab sweep experiments/ablation/dem_sensitivity.sweep.toml --out runs/ablation/dem_sensitivity --jobs 1 --shard 1/4   # 532 s
+#   mpslab sweep experiments/ablation/dem_sensitivity.sweep.toml --out runs/ablation/dem_sensitivity --jobs 1 --shard 1/2   # 645 s
+#   (the first run of shard 1/4 was run, 211 s, by an earlier shard-1/2 call stopped after it; shard 1/2 skips the
+#   7 runs of shard 1/4, which it contains)
 set -eu
 cd "$(dirname "$0")/../.."
 runs=${1:-runs/ablation}
@@ -36,8 +39,8 @@ $me "$runs/seed_physics_10steps" --out reports/ablation/seed_physics/first_10_st
   --note "REDUCED: all 144 combinations, but only their first 10 steps (--set time.max_steps=10, about 10 ms after the release): which combinations can start, and the soil kick of the first steps. capped = survived the 10 steps."
 
 if [ -f "$runs/dem_sensitivity/results.csv" ]; then
-  $me "$runs/dem_sensitivity" --out reports/ablation/dem_sensitivity/shard1of4 --x dem.kn --group dem.friction --plot-metrics $soil \
-    --elapsed "${DEM_ELAPSED:-see the sweep log}" \
-    --command "$sw/dem_sensitivity.sweep.toml --out runs/ablation/dem_sensitivity --jobs 1 --shard 1/4   # $rev" \
-    --note "REDUCED: shard 1/4 of the 27-run sweep, 7 runs (each value of each axis 2-3 times, not balanced)."
+  $me "$runs/dem_sensitivity" --out reports/ablation/dem_sensitivity/shard1of2 --x dem.kn --group dem.friction --plot-metrics $soil \
+    --elapsed "1,177 s in all: shard 1/4 (7 runs) 532 s, then shard 1/2 (7 more) 645 s ($load)" \
+    --command "$sw/dem_sensitivity.sweep.toml --out runs/ablation/dem_sensitivity --jobs 1 --shard 1/2   # $rev" \
+    --note "REDUCED: shard 1/2 of the 27-run sweep, 14 runs (each value of each axis 4-5 times, not balanced)."
 fi
