@@ -49,7 +49,10 @@ def plot(sweep, metrics, path, x=None, group=None, where=()):
     numeric = is_numeric(sweep, x)
     pos = [number(v) for v in xs] if numeric else list(range(len(xs)))
     groups = sweep.values(group) if group else [None]
-    metrics = metrics[:MAX_PANELS]
+    metrics = [m for m in metrics if len({number(r[m]) for r in rows if math.isfinite(number(r[m]))}) > 1]
+    metrics = metrics[:MAX_PANELS]  # a metric with one value everywhere gets no panel
+    if not metrics:
+        return "%s: not written (no metric varies)" % path
     cols = min(3, len(metrics))
     nrows = math.ceil(len(metrics) / cols)
     fig, axes = plt.subplots(nrows, cols, figsize=(4.6 * cols, 3.5 * nrows), squeeze=False)
