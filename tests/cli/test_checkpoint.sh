@@ -23,13 +23,13 @@ resume_matches() { # name config overrides...
     check 'cmp -s "$work/$name/$f" "$work/$name.resumed/$f"' "$name: resumed $f is bit-identical"
   done
 }
-resume_matches water "$src/experiments/dam_break/dam_break.toml" --set particles.l0=0.01 --set time.end=0.1 \
+resume_matches water "$src/experiments/dam_break/dam_break.toml" --set particles.l0=0.01 --set time.dt_max=1e-3 --set time.end=0.1 \
   --set "output.snapshot_times=[0.0, 0.1]"
 resume_matches soil "$src/experiments/seed_comparison/non_uniform.toml" --set time.end=0.03 \
   --set soil.settle_time=0.01 --set "output.snapshot_times=[0.0, 0.03]" --set output.timeseries_interval=0.005
 
 # SIGTERM: a checkpoint, exit code 130, no summary; resuming finishes the run identically.
-"$mpslab" run "$src/experiments/dam_break/dam_break.toml" --out "$work/signal" --set particles.l0=0.01 \
+"$mpslab" run "$src/experiments/dam_break/dam_break.toml" --out "$work/signal" --set particles.l0=0.01 --set time.dt_max=1e-3 \
   --set time.end=0.3 --set "output.snapshot_times=[0.0, 0.3]" >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 50); do [ -s "$work/signal/timeseries.csv" ] && [ "$(wc -l <"$work/signal/timeseries.csv")" -gt 3 ] && break; sleep 0.2; done
@@ -39,7 +39,7 @@ rc=$?
 check '[ $rc -eq 130 ] && [ -f "$work/signal/checkpoint.bin" ] && [ ! -f "$work/signal/summary.json" ]' \
   "SIGTERM writes a checkpoint, exits 130 and leaves no summary"
 "$mpslab" run --resume "$work/signal" >/dev/null 2>&1
-"$mpslab" run "$src/experiments/dam_break/dam_break.toml" --out "$work/straight" --set particles.l0=0.01 \
+"$mpslab" run "$src/experiments/dam_break/dam_break.toml" --out "$work/straight" --set particles.l0=0.01 --set time.dt_max=1e-3 \
   --set time.end=0.3 --set "output.snapshot_times=[0.0, 0.3]" >/dev/null 2>&1
 check 'cmp -s "$work/signal/timeseries.csv" "$work/straight/timeseries.csv"' "interrupted + resumed = uninterrupted"
 check 'cmp -s "$work/signal/snapshot_0001.vtu" "$work/straight/snapshot_0001.vtu"' "final state identical"

@@ -30,7 +30,7 @@ touch "$work/afile"
 expect 2 "cannot create the run folder" -- "$mpslab" run "$src/experiments/dam_break/dam_break.toml" \
   --set time.end=0.001 --out "$work/afile/run"
 expect 2 "PETSc options must start with -ppe_" -- "$mpslab" run "$src/experiments/dam_break/dam_break.toml" -ksp_type cg
-expect 0 "run complete" -- "$mpslab" run "$src/experiments/dam_break/dam_break.toml" --set particles.l0=0.01 \
+expect 0 "run complete" -- "$mpslab" run "$src/experiments/dam_break/dam_break.toml" --set particles.l0=0.01 --set time.dt_max=1e-3 \
   --set time.end=0.005 --out "$work/ok"
 grep -q '"status": "completed"' "$work/ok/summary.json" || { echo "FAILED: summary.json not completed"; fail=1; }
 
