@@ -1,0 +1,168 @@
+// mpslab's own preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003, alg. 9.1)
+// for the symmetric positive definite classic PPE, with the block-parallel modified incomplete
+// Cholesky MIC(0) of block_incomplete_cholesky.hpp (one block per OpenMP thread, relaxation
+// omega = 0.95):
+//   r = b - A x,  z = M^{-1} r,  p = z;  repeat  q = A p,  alpha = (r.z) / (p.q),  x += alpha p,
+//   r -= alpha q,  z = M^{-1} r,  beta = (r.z)_new / (r.z),  p = z + beta p
+// until ||r|| <= tolerance ||b||; then the true residual ||b - Ax|| / ||b|| is checked and the
+// method restarts from the current iterate if it misses (solver_support.hpp). The set-up is
+// O(nnz) with no ordering step, cheap enough to redo every step; x on entry is the warm start.
+// Every kernel is OpenMP-parallel over fixed row ranges and every dot product is summed in a fixed
+// order, so the result depends on the thread count only.
+#include "linear_solvers/backends.hpp"
+#include "linear_solvers/block_incomplete_cholesky.hpp"
+#include "linear_solvers/solver_support.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace mpslab {
+namespace {
+
+constexpr double relaxation = 0.95;
+
+// sum over i of f(i), each thread summing one contiguous range, the ranges added in order.
+template <class F>
+double ordered_sum(int n, int threads, std::vector<double>& partial, F&& f) {
+  partial.assign(static_cast<std::size_t>(threads), 0.0);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), count = omp_get_num_threads();
+    const int lo = static_cast<int>(static_cast<long>(n) * t / count);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / count);
+    double s = 0.0;
+    for (int i = lo; i < hi; ++i)
+      s += f(i);
+    partial[t] = s;
+  }
+  double sum = 0.0;
+  for (double s : partial)
+    sum += s;
+  return sum;
+}
+
+class PcgBlockMic final : public LinearSolver {
+public:
+  explicit PcgBlockMic(const LinearSolverSettings& settings) : settings_(settings) {}
+
+  void compute(const SparseMatrix& A, MatrixSymmetry symmetry) override {
+    detail::require_square(A, name());
+    detail::require_symmetric(symmetry, name(), "conjugate gradients needs a symmetric matrix");
+    computed_ = false;
+    A_ = A;
+    A_.makeCompressed();
+    threads_ = omp_get_max_threads();
+    preconditioner_.factorise(A_, threads_, relaxation);
+    computed_ = true;
+  }
+
+  SolveResult solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    detail::require_computed(computed_, A_.rows(), b, name());
+    SolveResult result;
+    if (detail::solve_zero_rhs(b, x, result))
+      return result;
+    detail::prepare_guess(b, x);
+    const int n = static_cast<int>(b.size());
+    r_.resize(n);
+    z_.resize(n);
+    p_.resize(n);
+    q_.resize(n);
+    const double b_norm =
+        std::sqrt(ordered_sum(n, threads_, partial_, [&](int i) { return b[i] * b[i]; }));
+    result.relative_residual = residual(b, x) / b_norm;
+    for (int run = 0; run <= detail::max_true_residual_restarts; ++run) {
+      if (result.relative_residual <= settings_.tolerance)
+        break;
+      const int budget = settings_.max_iterations - result.iterations;
+      if (budget <= 0)
+        break;
+      const int done = iterate(x, b_norm, budget);
+      result.iterations += done;
+      result.relative_residual = residual(b, x) / b_norm;
+      if (!std::isfinite(result.relative_residual) || done == 0)
+        break;
+    }
+    result.converged =
+        std::isfinite(result.relative_residual) && result.relative_residual <= settings_.tolerance;
+    return result;
+  }
+
+  std::string name() const override { return "pcg_block_mic"; }
+
+  std::string describe() const override {
+    return "mpslab conjugate gradients, block-parallel modified incomplete Cholesky MIC(0) "
+           "(omega " +
+           detail::format_double(relaxation) + ", " + std::to_string(threads_) +
+           (threads_ == 1 ? " block" : " blocks") +
+           "), stop at true ||b-Ax||/||b|| <= " + detail::format_double(settings_.tolerance) +
+           ", max " + std::to_string(settings_.max_iterations) + " iterations";
+  }
+
+private:
+  // r = b - A x; returns ||r||.
+  double residual(const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
+    return std::sqrt(ordered_sum(static_cast<int>(b.size()), threads_, partial_, [&](int i) {
+      const double ri = b[i] - row_times(i, x.data());
+      r_[i] = ri;
+      return ri * ri;
+    }));
+  }
+
+  double row_times(int i, const double* v) const {
+    const int* outer = A_.outerIndexPtr();
+    const int* column = A_.innerIndexPtr();
+    const double* value = A_.valuePtr();
+    double s = 0.0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+      s += value[p] * v[column[p]];
+    return s;
+  }
+
+  // CG from the current x and r = b - A x; returns the number of iterations.
+  int iterate(Eigen::VectorXd& x, double b_norm, int budget) {
+    const int n = static_cast<int>(x.size());
+    const double target = settings_.tolerance * b_norm;
+    double rz = preconditioner_.apply(r_.data(), z_.data());
+    p_ = z_;
+    for (int k = 1; k <= budget; ++k) {
+      const double pq = ordered_sum(n, threads_, partial_, [&](int i) {
+        q_[i] = row_times(i, p_.data());
+        return p_[i] * q_[i];
+      });
+      if (!(pq > 0.0))
+        return k; // breakdown: let the true-residual check decide
+      const double alpha = rz / pq;
+      const double rr = ordered_sum(n, threads_, partial_, [&](int i) {
+        x[i] += alpha * p_[i];
+        r_[i] -= alpha * q_[i];
+        return r_[i] * r_[i];
+      });
+      if (std::sqrt(rr) <= target || !std::isfinite(rr))
+        return k;
+      const double rz_new = preconditioner_.apply(r_.data(), z_.data());
+      const double beta = rz_new / rz;
+      rz = rz_new;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+      for (int i = 0; i < n; ++i)
+        p_[i] = z_[i] + beta * p_[i];
+    }
+    return budget;
+  }
+
+  LinearSolverSettings settings_;
+  SparseMatrix A_;
+  BlockIncompleteCholesky preconditioner_;
+  int threads_ = 1;
+  Eigen::VectorXd r_, z_, p_, q_;
+  std::vector<double> partial_;
+  bool computed_ = false;
+};
+
+} // namespace
+
+std::unique_ptr<LinearSolver> make_pcg_block_mic(const LinearSolverSettings& settings) {
+  return std::make_unique<PcgBlockMic>(settings);
+}
+
+} // namespace mpslab
