@@ -1,6 +1,6 @@
 // mpslab's own preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003, alg. 9.1)
-// for the symmetric positive definite classic PPE, with the block-parallel modified incomplete
-// Cholesky MIC(0) of block_incomplete_cholesky.hpp (one block per OpenMP thread, relaxation
+// for the symmetric positive definite classic PPE, with the block-parallel modified diagonal
+// incomplete Cholesky of block_incomplete_cholesky.hpp (one block per OpenMP thread, relaxation
 // omega = 0.95):
 //   r = b - A x,  z = M^{-1} r,  p = z;  repeat  q = A p,  alpha = (r.z) / (p.q),  x += alpha p,
 //   r -= alpha q,  z = M^{-1} r,  beta = (r.z)_new / (r.z),  p = z + beta p
@@ -91,7 +91,7 @@ public:
   std::string name() const override { return "pcg_block_mic"; }
 
   std::string describe() const override {
-    return "mpslab conjugate gradients, block-parallel modified incomplete Cholesky MIC(0) "
+    return "mpslab conjugate gradients, block-parallel modified diagonal incomplete Cholesky (DIC) "
            "(omega " +
            detail::format_double(relaxation) + ", " + std::to_string(threads_) +
            (threads_ == 1 ? " block" : " blocks") +

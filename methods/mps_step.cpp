@@ -61,7 +61,8 @@ void MpsStep::remove_particles(const std::vector<char>& removed) {
   keep(ref_.N0);
   keep(ref_.V0);
   keep(ref_.V0_scaled);
-  keep(a_hydro_); // one per particle, handed to the soil integrator after the step
+  keep(a_hydro_);       // one per particle, handed to the soil integrator after the step
+  list_origin_.clear(); // particle indices changed: search again at the next step
 }
 
 void MpsStep::save(StateWriter& out) const {
@@ -76,15 +77,40 @@ void MpsStep::load(StateReader& in) {
     in.get(*v);
 }
 
+bool MpsStep::update_neighbours(const ParticleCloud<2>& cloud) {
+  // The stored pairs stay complete while no particle moved more than half the skin since the
+  // search; a pair beyond its radius has zero weights, and the pairs are in increasing j, so the
+  // operators give the same numbers from a refreshed list as from a fresh search.
+  const auto& ops = settings_.operators;
+  const std::size_t n = cloud.size();
+  bool search = list_origin_.size() != n || list_.size() != n;
+  if (!search) {
+    const double limit = 0.25 * ops.neighbours.skin * ops.neighbours.skin;
+    for (std::size_t i = 0; i < n && !search; ++i)
+      search = (cloud.position[i] - list_origin_[i]).squaredNorm() > limit;
+  }
+  if (search) {
+    build_neighbour_list<2>(ops.radius, ops.weight, cloud, ops.neighbours, list_);
+    list_origin_ = cloud.position;
+    return true;
+  }
+  std::visit(
+      [&](const auto& r, const auto& s) {
+        refresh_neighbour_list<std::remove_cvref_t<decltype(r)>, std::remove_cvref_t<decltype(s)>>(
+            cloud, ops.neighbours, list_);
+      },
+      ops.radius, ops.weight);
+  return false;
+}
+
 StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, double time) {
   StepReport report;
   const std::size_t n = cloud.size();
-  const auto& ops = settings_.operators;
   u_start_ = cloud.velocity;
   r_start_ = cloud.position;
   {
     Stopwatch watch(times_.neighbours);
-    build_neighbour_list<2>(ops.radius, ops.weight, cloud, ops.neighbours, list_);
+    report.neighbour_rebuilt = update_neighbours(cloud);
   }
   explicit_phase(cloud, dt);
   {
@@ -93,23 +119,8 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
         std::visit([&](const auto& c) { return c.apply(cloud, list_, dt); }, settings_.collision);
   }
   {
-    // The pairs stay complete while no particle moved more than half the skin; otherwise search
-    // again.
     Stopwatch watch(times_.neighbours);
-    double moved = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-      moved = std::max(moved, (cloud.position[i] - r_start_[i]).norm());
-    // A fresh search stores the weights at r* already; otherwise the stored pairs are re-weighted.
-    report.neighbour_rebuilt = moved > 0.5 * ops.neighbours.skin;
-    if (report.neighbour_rebuilt)
-      build_neighbour_list<2>(ops.radius, ops.weight, cloud, ops.neighbours, list_);
-    else
-      std::visit(
-          [&](const auto& r, const auto& s) {
-            refresh_neighbour_list<std::remove_cvref_t<decltype(r)>,
-                                   std::remove_cvref_t<decltype(s)>>(cloud, ops.neighbours, list_);
-          },
-          ops.radius, ops.weight);
+    report.neighbour_rebuilt = update_neighbours(cloud) || report.neighbour_rebuilt;
   }
   pressure_phase(cloud, dt, report, step, time);
   correction_phase(cloud, dt);

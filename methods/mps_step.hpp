@@ -2,8 +2,8 @@
 // combination of the operator policies (operators/policies.hpp), the step's own policies
 // (step_policies.hpp) and any linear solver.
 //
-//   1. neighbour list at r^n (with a skin, refreshed at r* later: built once per step, shared by
-//   every operator)
+//   1. neighbour list at r^n (with a skin: searched again only when a particle moved more than
+//   half the skin since the last search, otherwise refreshed; shared by every operator)
 //   2. explicit: u* = u + dt (nu_ij-weighted lap u + g) for fluid and soil; r* = r + dt u* for
 //   fluid only
 //   3. collision (policy), free-surface test on r*, PPE assembly with the constraint as source,
@@ -64,7 +64,7 @@ struct StepReport {
   std::size_t surface = 0;
   std::size_t collisions = 0;
   std::size_t escaped = 0;
-  bool neighbour_rebuilt = false;
+  bool neighbour_rebuilt = false; // the neighbour list was searched again in this step
 };
 
 struct PhaseTimes {
@@ -102,6 +102,9 @@ private:
   void pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step,
                       double time);
   void correction_phase(ParticleCloud<2>& cloud, double dt);
+  // Refreshes the neighbour list at the current positions, or searches again when a particle moved
+  // more than half the skin since the last search; returns true after a search.
+  bool update_neighbours(const ParticleCloud<2>& cloud);
   std::size_t remove_escaped(ParticleCloud<2>& cloud, long step, double time);
   void check_finite(const ParticleCloud<2>& cloud, long step, double time) const;
 
@@ -110,6 +113,7 @@ private:
   std::unique_ptr<LinearSolver> solver_;
   ReferenceValues ref_;
   NeighbourList<2> list_;
+  std::vector<Vec<2>> list_origin_; // positions at the last search
   PpeSystem system_;
   std::vector<double> n_, div_, lap_coefficient_;
   std::vector<char> surface_;

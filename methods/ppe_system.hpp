@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace mpslab {
@@ -37,6 +38,15 @@ struct PpeSystem {
 // neighbour.
 void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
                          std::span<const char> surface, PpeSystem& system);
+
+// Sorts one CSR row by column (insertion sort: rows are short).
+inline void sort_row(int* column, double* value, int count) {
+  for (int k = 1; k < count; ++k)
+    for (int m = k; m > 0 && column[m - 1] > column[m]; --m) {
+      std::swap(column[m - 1], column[m]);
+      std::swap(value[m - 1], value[m]);
+    }
+}
 
 // Fills A and b. source(i) gives s_i, diagonal the alpha / dt^2 term, factor(i, j) the pair density
 // factor.
@@ -66,25 +76,37 @@ void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
   int* inner = A.innerIndexPtr();
   double* value = A.valuePtr();
   for_each_particle(m, [&](std::size_t row) {
+    // The pairs come in increasing j (neighbour_search.hpp) and rows are numbered in particle
+    // order, so the columns are written sorted with the diagonal in its place; a list in another
+    // order is sorted row by row.
     const std::size_t i = system.particle_of[row];
-    std::vector<std::pair<int, double>> entries;
     double diag = diagonal / c[i];
+    int at = outer[row], diagonal_at = -1, last = -1;
+    bool sorted = true;
     for (const auto& pair : list.of(i)) {
       if (!counted(pair))
         continue;
       const double a = pair.w_lap * factor(i, static_cast<std::size_t>(pair.j));
       diag += a;
-      if (row_of[pair.j] >= 0)
-        entries.emplace_back(row_of[pair.j], -a);
-    }
-    entries.emplace_back(static_cast<int>(row), diag);
-    std::sort(entries.begin(), entries.end());
-    int at = outer[row];
-    for (const auto& [col, v] : entries) {
+      const int col = row_of[pair.j];
+      if (col < 0)
+        continue;
+      if (diagonal_at < 0 && col > static_cast<int>(row)) {
+        diagonal_at = at++;
+        last = std::max(last, static_cast<int>(row));
+      }
+      sorted = sorted && col > last;
+      last = col;
       inner[at] = col;
-      value[at] = v;
+      value[at] = -a;
       ++at;
     }
+    if (diagonal_at < 0)
+      diagonal_at = at;
+    inner[diagonal_at] = static_cast<int>(row);
+    value[diagonal_at] = diag;
+    if (!sorted)
+      sort_row(inner + outer[row], value + outer[row], outer[row + 1] - outer[row]);
     system.b[static_cast<Eigen::Index>(row)] = -source(i) / c[i];
   });
 }

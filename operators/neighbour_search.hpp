@@ -41,6 +41,7 @@ public:
     const double Li = diameter_[i];
     for (const SizeClass& c : classes_) {
       const double reach = pair_radius_(Li, c.max_diameter);
+      const double reach_squared = reach * reach * (1.0 + 1e-12);
       std::array<long, D> lo, hi;
       for (int k = 0; k < D; ++k) {
         lo[k] = std::max(0L, static_cast<long>(std::floor((xi[k] - reach - c.origin[k]) / c.cell)));
@@ -58,7 +59,10 @@ public:
             if (j == i)
               continue;
             const Vec<D> r = position_[j] - xi;
-            const double dist = r.norm();
+            const double d2 = r.squaredNorm();
+            if (d2 > reach_squared)
+              continue; // cheap pre-filter: beyond the class's largest pair radius
+            const double dist = std::sqrt(d2);
             if (dist > 0.0 && dist < pair_radius_(Li, diameter_[j]))
               f(j, r, dist);
           }
@@ -76,7 +80,8 @@ public:
     }
   }
 
-  // Builds a CSR list: offset[i]..offset[i+1] index the pairs of particle i, each made by
+  // Builds a CSR list: offset[i]..offset[i+1] index the pairs of particle i in increasing j (a
+  // canonical order: any list holding the same pairs sums them in the same order), each made by
   // make(i, j, r_ij, |r_ij|). Parallel over i (OpenMP, static schedule) and independent of the
   // thread count.
   template <class Pair, class Make>
@@ -91,16 +96,20 @@ public:
       // Each thread's buffer outlives the call (OpenMP keeps its threads), so a step does not page
       // in fresh memory for its pairs.
       static thread_local std::vector<Pair> mine;
+      static thread_local std::vector<Found> found;
       mine.clear();
       local[omp_get_thread_num()] = &mine;
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        std::size_t count = 0;
+        found.clear();
         for_each_neighbour(i, [&](std::size_t j, const Vec<D>& r, double dist) {
-          mine.push_back(make(i, j, r, dist));
-          ++count;
+          found.push_back({j, r, dist});
         });
-        offset[i + 1] = count;
+        std::sort(found.begin(), found.end(),
+                  [](const Found& a, const Found& b) { return a.j < b.j; });
+        for (const Found& f : found)
+          mine.push_back(make(i, f.j, f.r, f.dist));
+        offset[i + 1] = found.size();
       }
     }
     std::partial_sum(offset.begin(), offset.end(), offset.begin());
@@ -113,6 +122,12 @@ public:
   }
 
 private:
+  struct Found {
+    std::size_t j;
+    Vec<D> r;
+    double dist;
+  };
+
   struct SizeClass {
     double max_diameter = 0.0;
     double cell = 0.0;
