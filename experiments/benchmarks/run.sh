@@ -1,0 +1,78 @@
+#!/bin/bash
+# Performance benchmarks of issue 9, printed as one table (README "Performance").
+#
+#   experiments/benchmarks/run.sh BUILD_DIR [OUT_DIR]      (OUT_DIR default /tmp/mpslab_bench)
+#   BENCH_REPEATS=3 BENCH_SCALING="1e4 1e5 1e6" BENCH_SKIP="scaling sizes" experiments/benchmarks/run.sh build
+#
+# 1. Textbook dam break (experiments/textbook_dam_break/, 1,000 steps): timing.us_per_particle_step on 1 and 2
+#    OpenMP threads (median of BENCH_REPEATS runs, interleaved), the phase split, the PPE iterations, the final
+#    front, the CPU time per particle-step (user + sys: what an idle machine would show on 1 thread) and the
+#    same-session figure of the former default solver eigen_cg_ic (1 thread) for the ratio.
+# 2. Scaling: the same dam break at about 10^4, 10^5, 10^6 particles (l0 scaled, dt proportional to l0, a few
+#    steps), PETSc GAMG and pcg_block_mic: time per step, peak RSS per particle, and the fitted exponent of time
+#    per step against N.
+# 3. Particle sizes: the seed's non-uniform model and the size-ratio-10 cloud against the uniform-group cloud run
+#    with the same (EMPS) operators and solver, a short run during the dry settling: us per particle-step.
+# Always quote the load average printed at the top: on a shared machine every figure is an upper bound.
+set -euo pipefail
+
+BUILD=${1:?usage: run.sh BUILD_DIR [OUT_DIR]}
+OUT=${2:-/tmp/mpslab_bench}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+MPSLAB=$(cd "$BUILD" && pwd)/mpslab
+REPEATS=${BENCH_REPEATS:-3}
+SCALING=${BENCH_SCALING:-"1e4 1e5 1e6"}
+SKIP=${BENCH_SKIP:-}
+PY=/usr/bin/python3
+mkdir -p "$OUT"
+cd "$ROOT"
+
+echo "# mpslab benchmarks: $(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores, $(git rev-parse --short HEAD)"
+echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
+
+# run NAME THREADS ARGS...: one mpslab run into $OUT/NAME with peak RSS and CPU time in NAME/time.txt
+run() {
+  local name=$1 threads=$2
+  shift 2
+  rm -rf "${OUT:?}/$name"
+  mkdir -p "$OUT/$name"
+  OMP_NUM_THREADS=$threads /usr/bin/time -f "%M %U %S" -o "$OUT/$name.time" \
+    nice "$MPSLAB" run "$@" --out "$OUT/$name" --set output.progress=false >"$OUT/$name.log" 2>&1 ||
+    echo "# run $name failed (see $OUT/$name.log)"
+}
+
+TEXTBOOK=experiments/textbook_dam_break/textbook_dam_break.toml
+for k in $(seq 1 "$REPEATS"); do
+  run "textbook_t1_$k" 1 "$TEXTBOOK"
+  run "textbook_t2_$k" 2 "$TEXTBOOK"
+done
+run textbook_eigen_cg_ic 1 "$TEXTBOOK" --set solver.name=eigen_cg_ic
+
+if [[ $SKIP != *scaling* ]]; then
+  for n in $SCALING; do
+    # 6,338 particles at l0 = 5 mm; N ~ 1/l0^2. dt ~ l0; 10 steps (4 at 10^6).
+    l0=$($PY -c "print('%.6g' % (0.005 * (6338 / $n) ** 0.5))")
+    dt=$($PY -c "print('%.6g' % (2e-4 * $l0 / 0.005))")
+    steps=$($PY -c "print(4 if $n >= 1e6 else 10)")
+    end=$($PY -c "print('%.6g' % ($steps * $dt))")
+    common=(--set "particles.l0=$l0" --set "time.dt=$dt" --set "time.end=$end"
+      --set "output.snapshot_times=[]" --set "output.timeseries_interval=$end")
+    run "scaling_${n}_gamg" 1 "$TEXTBOOK" "${common[@]}" --set solver.name=petsc \
+      --set 'solver.petsc_options=["-ppe_ksp_type cg -ppe_pc_type gamg"]'
+    run "scaling_${n}_pcg" 1 "$TEXTBOOK" "${common[@]}" --set solver.name=pcg_block_mic
+  done
+fi
+
+if [[ $SKIP != *sizes* ]]; then
+  EMPS=(--set policies.radius=averaged --set policies.weight=length_ratio
+    --set policies.gradient=directional --set policies.divergence=directional
+    --set policies.laplacian=instantaneous --set policies.free_surface=area
+    --set policies.constraint=divergence --set solver.name=eigen_bicgstab_ilut)
+  short=(--set time.end=0.05 --set "output.snapshot_times=[]")
+  run sizes_uniform_group 1 experiments/seed_comparison/uniform_group.toml "${short[@]}" "${EMPS[@]}"
+  run sizes_non_uniform 1 experiments/seed_comparison/non_uniform.toml "${short[@]}"
+  run sizes_ratio_10 1 experiments/seed_comparison/size_ratio_10.toml "${short[@]}"
+fi
+
+echo "# load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
+$PY "$ROOT/experiments/benchmarks/table.py" "$OUT" "$REPEATS" "$SCALING"

@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""Prints the table of experiments/benchmarks/run.sh from its run folders.
+
+  table.py OUT_DIR REPEATS "1e4 1e5 1e6"
+
+Per run folder NAME: NAME/summary.json (timing, counts, ppe), NAME/timeseries.csv (front_x) and NAME.time
+("peak_RSS_kB user_s sys_s" from /usr/bin/time). Medians over the repeats; the exponent is the least-squares slope
+of log(time per step) against log(N); the marginal memory is d(peak RSS)/dN between the two largest N.
+"""
+import csv
+import json
+import math
+import statistics
+import sys
+from pathlib import Path
+
+OUT = Path(sys.argv[1])
+REPEATS = int(sys.argv[2])
+SCALING = sys.argv[3].split()
+
+
+def load(name):
+    folder = OUT / name
+    try:
+        summary = json.loads((folder / "summary.json").read_text())
+    except (OSError, ValueError):
+        return None
+    rss_kb, user, system = (float(v) for v in (OUT / f"{name}.time").read_text().split()[-3:])
+    rows = list(csv.DictReader(open(folder / "timeseries.csv")))
+    summary["front_final"] = float(rows[-1]["front_x"]) if rows else math.nan
+    summary["rss_bytes"] = rss_kb * 1024.0
+    summary["cpu_s"] = user + system
+    return summary
+
+
+def per_particle_step(s, seconds):
+    return 1e6 * seconds / (s["steps"] * s["counts"]["total"])
+
+
+def textbook_row(label, runs):
+    runs = [r for r in runs if r and r.get("status") == "completed"]
+    if not runs:
+        print(f"| {label} | - | failed | | | | | | |")
+        return None
+    us = statistics.median(r["timing"]["us_per_particle_step"] for r in runs)
+    best = min(runs, key=lambda r: abs(r["timing"]["us_per_particle_step"] - us))
+    t = best["timing"]
+    loop = t["step_loop"]
+    share = {k: 100.0 * t[k] / loop for k in ("neighbours", "assembly", "solve")}
+    other = 100.0 - sum(share.values())
+    cpu = statistics.median(per_particle_step(r, r["cpu_s"]) for r in runs)
+    spread = ", ".join(f"{r['timing']['us_per_particle_step']:.2f}" for r in runs)
+    print(f"| {label} | {t['threads']} | **{us:.2f}** ({spread}) | {cpu:.2f} | {share['neighbours']:.0f} / "
+          f"{share['assembly']:.0f} / {share['solve']:.0f} / {other:.0f} | {best['ppe']['iterations_mean']:.1f} | "
+          f"{best['front_final']:.4f} | {best['ppe']['solver']} |")
+    return us
+
+
+print("\n## Textbook dam break (6,338 particles, 1,000 steps)\n")
+print("| case | threads | us/particle-step, median (runs) | CPU us/particle-step | neighbours / assembly / "
+      "solve / other % | PPE iterations | front_x at 0.2 s | solver |")
+print("|---|---|---|---|---|---|---|---|")
+t1 = textbook_row("textbook", [load(f"textbook_t1_{k}") for k in range(1, REPEATS + 1)])
+t2 = textbook_row("textbook", [load(f"textbook_t2_{k}") for k in range(1, REPEATS + 1)])
+ic = textbook_row("former default solver", [load("textbook_eigen_cg_ic")])
+if t1 and t2:
+    print(f"\n2 threads vs 1 thread: {t1 / t2:.2f}x faster (medians)")
+if t1 and ic:
+    print(f"pcg_block_mic vs eigen_cg_ic, 1 thread, same session: {ic / t1:.2f}x faster")
+
+scaling = [(n, load(f"scaling_{n}_{solver}"), solver) for n in SCALING for solver in ("gamg", "pcg")]
+if any(s for _, s, _ in scaling):
+    print("\n## Scaling: textbook dam break at larger N (a few steps from rest, 1 thread)\n")
+    print("| N target | particles | solver | steps | ms per step | solve ms per step | PPE iterations | "
+          "peak RSS bytes/particle |")
+    print("|---|---|---|---|---|---|---|---|")
+    fits = {}
+    for n, s, solver in scaling:
+        if not s or s.get("status") != "completed":
+            print(f"| {n} | | {solver} | failed | | | | |")
+            continue
+        particles = s["counts"]["total"]
+        ms = 1e3 * s["timing"]["step_loop"] / s["steps"]
+        fits.setdefault(solver, []).append((particles, ms, s["rss_bytes"]))
+        print(f"| {n} | {particles} | {solver} | {s['steps']} | {ms:.1f} | "
+              f"{1e3 * s['timing']['solve'] / s['steps']:.1f} | {s['ppe']['iterations_mean']:.1f} | "
+              f"{s['rss_bytes'] / particles:.0f} |")
+    for solver, points in fits.items():
+        if len(points) < 2:
+            continue
+        x = [math.log(p) for p, _, _ in points]
+        y = [math.log(t) for _, t, _ in points]
+        mx, my = statistics.fmean(x), statistics.fmean(y)
+        slope = sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx) ** 2 for a in x)
+        (n1, _, m1), (n2, _, m2) = points[-2], points[-1]
+        print(f"\n{solver}: time per step ~ N^{slope:.2f}; marginal memory between the two largest N "
+              f"{(m2 - m1) / (n2 - n1):.0f} bytes/particle")
+
+sizes = [("uniform-group cloud, EMPS operators", "sizes_uniform_group"),
+         ("non-uniform (30 grains of 5 l0)", "sizes_non_uniform"), ("size ratio 10 (6 grains of 10 l0)",
+                                                                   "sizes_ratio_10")]
+if any(load(name) for _, name in sizes):
+    print("\n## Particle sizes (EMPS operators, BiCGSTAB-ILUT, 0.05 s of the dry settling, 1 thread)\n")
+    print("| cloud | particles | steps | us/particle-step | neighbours us/particle-step | "
+          "solve us/particle-step |")
+    print("|---|---|---|---|---|---|")
+    for label, name in sizes:
+        s = load(name)
+        if not s or s.get("status") != "completed":
+            print(f"| {label} | | failed | | | |")
+            continue
+        t = s["timing"]
+        print(f"| {label} | {s['counts']['total']} | {s['steps']} | {t['us_per_particle_step']:.2f} | "
+              f"{per_particle_step(s, t['neighbours']):.2f} | {per_particle_step(s, t['solve']):.2f} |")
