@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <span>
 #include <stdexcept>
@@ -90,44 +91,40 @@ public:
     const std::size_t n = position_.size();
     offset.assign(n + 1, 0);
     const int threads = omp_get_max_threads();
-    std::vector<std::vector<Pair>*> local(threads);
 #pragma omp parallel num_threads(threads)
     {
-      // Each thread's buffer outlives the call (OpenMP keeps its threads), so a step does not page
-      // in fresh memory for its pairs.
-      static thread_local std::vector<Pair> mine;
-      static thread_local std::vector<Found> found;
+      // Pass 1: only the neighbour indices (4 bytes a pair), sorted per particle, in per-thread
+      // buffers that outlive the call (OpenMP keeps its threads: no fresh memory every step).
+      static thread_local std::vector<std::uint32_t> mine;
       mine.clear();
-      local[omp_get_thread_num()] = &mine;
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        found.clear();
-        for_each_neighbour(i, [&](std::size_t j, const Vec<D>& r, double dist) {
-          found.push_back({j, r, dist});
+        const std::size_t first = mine.size();
+        for_each_neighbour(i, [&](std::size_t j, const Vec<D>&, double) {
+          mine.push_back(static_cast<std::uint32_t>(j));
         });
-        std::sort(found.begin(), found.end(),
-                  [](const Found& a, const Found& b) { return a.j < b.j; });
-        for (const Found& f : found)
-          mine.push_back(make(i, f.j, f.r, f.dist));
-        offset[i + 1] = found.size();
+        std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end());
+        offset[i + 1] = mine.size() - first;
       }
-    }
-    std::partial_sum(offset.begin(), offset.end(), offset.begin());
-    pairs.resize(offset[n]);
-    std::size_t at = 0;
-    for (auto* part : local) {
-      std::copy(part->begin(), part->end(), pairs.begin() + at);
-      at += part->size();
+#pragma omp single
+      {
+        std::partial_sum(offset.begin(), offset.end(), offset.begin());
+        pairs.resize(offset[n]);
+      }
+      // Pass 2: the same static partition, so each thread makes its own particles' pairs in place
+      // (the pairs are stored once, never copied).
+      std::size_t k = 0;
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t at = offset[i]; at < offset[i + 1]; ++at) {
+          const std::size_t j = mine[k++];
+          const Vec<D> r = position_[j] - position_[i];
+          pairs[at] = make(i, j, r, std::sqrt(r.squaredNorm()));
+        }
     }
   }
 
 private:
-  struct Found {
-    std::size_t j;
-    Vec<D> r;
-    double dist;
-  };
-
   struct SizeClass {
     double max_diameter = 0.0;
     double cell = 0.0;

@@ -2,7 +2,8 @@
 # Performance benchmarks of issue 9, printed as one table (README "Performance").
 #
 #   experiments/benchmarks/run.sh BUILD_DIR [OUT_DIR]      (OUT_DIR default /tmp/mpslab_bench)
-#   BENCH_REPEATS=3 BENCH_SCALING="1e4 1e5 1e6" BENCH_SKIP="scaling sizes" experiments/benchmarks/run.sh build
+#   BENCH_REPEATS=3 BENCH_SCALING="1e4 1e5 1e6" BENCH_SKIP="textbook scaling sizes" \
+#     experiments/benchmarks/run.sh build        (BENCH_SKIP: parts to leave out)
 #
 # 1. Textbook dam break (experiments/textbook_dam_break/, 1,000 steps): timing.us_per_particle_step on 1 and 2
 #    OpenMP threads (median of BENCH_REPEATS runs, interleaved), the phase split, the PPE iterations, the final
@@ -42,11 +43,13 @@ run() {
 }
 
 TEXTBOOK=experiments/textbook_dam_break/textbook_dam_break.toml
-for k in $(seq 1 "$REPEATS"); do
-  run "textbook_t1_$k" 1 "$TEXTBOOK"
-  run "textbook_t2_$k" 2 "$TEXTBOOK"
-done
-run textbook_eigen_cg_ic 1 "$TEXTBOOK" --set solver.name=eigen_cg_ic
+if [[ $SKIP != *textbook* ]]; then
+  for k in $(seq 1 "$REPEATS"); do
+    run "textbook_t1_$k" 1 "$TEXTBOOK"
+    run "textbook_t2_$k" 2 "$TEXTBOOK"
+  done
+  run textbook_eigen_cg_ic 1 "$TEXTBOOK" --set solver.name=eigen_cg_ic
+fi
 
 if [[ $SKIP != *scaling* ]]; then
   for n in $SCALING; do
