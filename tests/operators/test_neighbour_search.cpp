@@ -1,5 +1,6 @@
 // Neighbour search against brute force: one size, two sizes (ratio 5 and 10), 2D and 3D, particles
-// on cell borders, uniform and averaged radii. The neighbour sets must be identical.
+// on cell borders, uniform and averaged radii. The neighbour sets must be identical; a refreshed
+// list must give the same sums as a fresh search.
 #include "operators/averaged_radius.hpp"
 #include "operators/length_ratio_weight.hpp"
 #include "operators/neighbour_list.hpp"
@@ -110,4 +111,40 @@ TEST_CASE("stored weights follow the radius and weight policies", "[neighbours]"
   CHECK(pair.w_n == Approx(5.0 * (R_n / 0.02 - 1.0)));
   CHECK(list.of(1)[0].w_n == Approx(0.2 * (R_n / 0.02 - 1.0)));
   CHECK(pair.r.x() == Approx(0.02));
+}
+
+TEST_CASE("a refreshed list sums to the same bits as a fresh search (pairs in increasing j)",
+          "[neighbours]") {
+  // The MPS step keeps its list across steps while no particle moved more than half the skin;
+  // pairs beyond the radius then carry zero weights, which add nothing, in the same j order.
+  auto cloud = random_cloud<2>(500, 0.01, 5.0, 0.1, 3, false);
+  NeighbourParams p{2.1, 3.1, 0.01};
+  p.skin = 0.4 * p.l0;
+  NeighbourList<2> kept, fresh;
+  build_neighbour_list<AveragedRadius, LengthRatioWeight>(cloud, p, kept);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
+  for (auto& x : cloud.position) {
+    const double a = angle(rng);
+    x += 0.45 * p.skin * Vec<2>(std::cos(a), std::sin(a));
+  }
+  refresh_neighbour_list<AveragedRadius, LengthRatioWeight>(cloud, p, kept);
+  build_neighbour_list<AveragedRadius, LengthRatioWeight>(cloud, p, fresh);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    double sums[2][4] = {};
+    int last_j = -1;
+    for (const auto& pair : fresh.of(i)) {
+      CHECK(pair.j > last_j);
+      last_j = pair.j;
+    }
+    for (int which = 0; which < 2; ++which)
+      for (const auto& pair : (which == 0 ? kept : fresh).of(i)) {
+        sums[which][0] += pair.w_n;
+        sums[which][1] += pair.w_lap;
+        sums[which][2] += pair.w_n_raw;
+        sums[which][3] += pair.w_lap * pair.r.x() / (pair.dist * pair.dist);
+      }
+    for (int k = 0; k < 4; ++k)
+      CHECK(sums[0][k] == sums[1][k]);
+  }
 }
