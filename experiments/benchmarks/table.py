@@ -72,19 +72,19 @@ scaling = [(n, load(f"scaling_{n}_{solver}"), solver) for n in SCALING for solve
 if any(s for _, s, _ in scaling):
     print("\n## Scaling: textbook dam break at larger N (a few steps from rest, 1 thread)\n")
     print("| N target | particles | solver | steps | ms per step | solve ms per step | PPE iterations | "
-          "peak RSS bytes/particle |")
-    print("|---|---|---|---|---|---|---|---|")
+          "peak RSS bytes/particle | CPU s, whole run |")
+    print("|---|---|---|---|---|---|---|---|---|")
     fits = {}
     for n, s, solver in scaling:
         if not s or s.get("status") != "completed":
-            print(f"| {n} | | {solver} | failed | | | | |")
+            print(f"| {n} | | {solver} | not run / failed | | | | | |")
             continue
         particles = s["counts"]["total"]
         ms = 1e3 * s["timing"]["step_loop"] / s["steps"]
         fits.setdefault(solver, []).append((particles, ms, s["rss_bytes"]))
         print(f"| {n} | {particles} | {solver} | {s['steps']} | {ms:.1f} | "
               f"{1e3 * s['timing']['solve'] / s['steps']:.1f} | {s['ppe']['iterations_mean']:.1f} | "
-              f"{s['rss_bytes'] / particles:.0f} |")
+              f"{s['rss_bytes'] / particles:.0f} | {s['cpu_s']:.1f} |")
     for solver, points in fits.items():
         if len(points) < 2:
             continue
