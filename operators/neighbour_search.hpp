@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <span>
 #include <stdexcept>
@@ -41,6 +42,7 @@ public:
     const double Li = diameter_[i];
     for (const SizeClass& c : classes_) {
       const double reach = pair_radius_(Li, c.max_diameter);
+      const double reach_squared = reach * reach * (1.0 + 1e-12);
       std::array<long, D> lo, hi;
       for (int k = 0; k < D; ++k) {
         lo[k] = std::max(0L, static_cast<long>(std::floor((xi[k] - reach - c.origin[k]) / c.cell)));
@@ -58,7 +60,10 @@ public:
             if (j == i)
               continue;
             const Vec<D> r = position_[j] - xi;
-            const double dist = r.norm();
+            const double d2 = r.squaredNorm();
+            if (d2 > reach_squared)
+              continue; // cheap pre-filter: beyond the class's largest pair radius
+            const double dist = std::sqrt(d2);
             if (dist > 0.0 && dist < pair_radius_(Li, diameter_[j]))
               f(j, r, dist);
           }
@@ -76,7 +81,8 @@ public:
     }
   }
 
-  // Builds a CSR list: offset[i]..offset[i+1] index the pairs of particle i, each made by
+  // Builds a CSR list: offset[i]..offset[i+1] index the pairs of particle i in increasing j (a
+  // canonical order: any list holding the same pairs sums them in the same order), each made by
   // make(i, j, r_ij, |r_ij|). Parallel over i (OpenMP, static schedule) and independent of the
   // thread count.
   template <class Pair, class Make>
@@ -85,30 +91,36 @@ public:
     const std::size_t n = position_.size();
     offset.assign(n + 1, 0);
     const int threads = omp_get_max_threads();
-    std::vector<std::vector<Pair>*> local(threads);
 #pragma omp parallel num_threads(threads)
     {
-      // Each thread's buffer outlives the call (OpenMP keeps its threads), so a step does not page
-      // in fresh memory for its pairs.
-      static thread_local std::vector<Pair> mine;
+      // Pass 1: only the neighbour indices (4 bytes a pair), sorted per particle, in per-thread
+      // buffers that outlive the call (OpenMP keeps its threads: no fresh memory every step).
+      static thread_local std::vector<std::uint32_t> mine;
       mine.clear();
-      local[omp_get_thread_num()] = &mine;
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        std::size_t count = 0;
-        for_each_neighbour(i, [&](std::size_t j, const Vec<D>& r, double dist) {
-          mine.push_back(make(i, j, r, dist));
-          ++count;
+        const std::size_t first = mine.size();
+        for_each_neighbour(i, [&](std::size_t j, const Vec<D>&, double) {
+          mine.push_back(static_cast<std::uint32_t>(j));
         });
-        offset[i + 1] = count;
+        std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end());
+        offset[i + 1] = mine.size() - first;
       }
-    }
-    std::partial_sum(offset.begin(), offset.end(), offset.begin());
-    pairs.resize(offset[n]);
-    std::size_t at = 0;
-    for (auto* part : local) {
-      std::copy(part->begin(), part->end(), pairs.begin() + at);
-      at += part->size();
+#pragma omp single
+      {
+        std::partial_sum(offset.begin(), offset.end(), offset.begin());
+        pairs.resize(offset[n]);
+      }
+      // Pass 2: the same static partition, so each thread makes its own particles' pairs in place
+      // (the pairs are stored once, never copied).
+      std::size_t k = 0;
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t at = offset[i]; at < offset[i + 1]; ++at) {
+          const std::size_t j = mine[k++];
+          const Vec<D> r = position_[j] - position_[i];
+          pairs[at] = make(i, j, r, std::sqrt(r.squaredNorm()));
+        }
     }
   }
 
