@@ -10,49 +10,6 @@
 
 namespace mpslab {
 
-int wall_layer_count(const GeometryConfig& g, double re_lap) {
-  if (g.wall_thickness > 0)
-    return std::max(g.wall_layers, static_cast<int>(std::ceil(g.wall_thickness - 1e-9)));
-  return std::max(g.wall_layers, static_cast<int>(std::ceil(re_lap - 0.5 - 1e-9)));
-}
-
-void add_tank(ParticleCloud<2>& cloud, const GeometryConfig& g, double l0, double re_lap,
-              double density) {
-  const int layers = wall_layer_count(g, re_lap);
-  auto kind_of = [&](int layer) {
-    return layer < g.wall_layers ? ParticleKind::wall : ParticleKind::dummy;
-  };
-  // Side walls from the bottom of the floor layers up to the tank top, both sides.
-  for (int j = -layers;; ++j) {
-    const double y = l0 / 2 + j * l0;
-    if (y >= g.tank_height)
-      break;
-    const int floor_layer = j < 0 ? -j - 1 : 0;
-    for (int k = 0; k < layers; ++k) {
-      const ParticleKind kind = kind_of(std::max(k, floor_layer));
-      cloud.add(kind, l0, density, Vec<2>(-l0 / 2 - k * l0, y));
-      cloud.add(kind, l0, density, Vec<2>(g.tank_width + l0 / 2 + k * l0, y));
-    }
-  }
-  // Floor between the walls.
-  for (int i = 0;; ++i) {
-    const double x = l0 / 2 + i * l0;
-    if (x >= g.tank_width - 1e-9 * l0)
-      break;
-    for (int k = 0; k < layers; ++k)
-      cloud.add(kind_of(k), l0, density, Vec<2>(x, -l0 / 2 - k * l0));
-  }
-}
-
-void add_water_column(ParticleCloud<2>& cloud, double width, double height, double l0,
-                      double density) {
-  const int nx = static_cast<int>(std::floor(width / l0 + 1e-6));
-  const int ny = static_cast<int>(std::floor(height / l0 + 1e-6));
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      cloud.add(ParticleKind::fluid, l0, density, Vec<2>(l0 / 2 + i * l0, l0 / 2 + j * l0));
-}
-
 std::vector<Vec<2>> soil_pile_centres(const SoilConfig& soil) {
   const double D = soil.diameter;
   const double p = soil.perturbation;
@@ -111,19 +68,6 @@ void add_soil(ParticleCloud<2>& cloud, const SoilConfig& soil) {
   }
 }
 
-void remove_fluid_overlapping_soil(ParticleCloud<2>& cloud) {
-  std::vector<char> remove(cloud.size(), 0);
-  for (std::size_t s = 0; s < cloud.size(); ++s) {
-    if (cloud.kind[s] != ParticleKind::soil)
-      continue;
-    for (std::size_t f = 0; f < cloud.size(); ++f)
-      if (cloud.kind[f] == ParticleKind::fluid && (cloud.position[f] - cloud.position[s]).norm() <
-                                                      0.5 * (cloud.diameter[f] + cloud.diameter[s]))
-        remove[f] = 1;
-  }
-  cloud.remove_if(remove);
-}
-
 ParticleCloud<2> build_scenario(const RunConfig& c) {
   if (!c.particles.file.empty()) {
     namespace fs = std::filesystem;
@@ -133,9 +77,10 @@ ParticleCloud<2> build_scenario(const RunConfig& c) {
     return read_particle_file(file.string());
   }
   ParticleCloud<2> cloud;
-  add_tank(cloud, c.geometry, c.particles.l0, c.policies.re_lap, c.fluid.density);
+  const Vec<2> tank(c.geometry.tank_width, c.geometry.tank_height);
+  add_tank(cloud, tank_shape(tank, c.geometry, c.policies.re_lap), c.particles.l0, c.fluid.density);
   add_soil(cloud, c.soil);
-  add_water_column(cloud, c.geometry.column_width, c.geometry.column_height, c.particles.l0,
+  add_water_column(cloud, Vec<2>(c.geometry.column_width, c.geometry.column_height), c.particles.l0,
                    c.fluid.density);
   remove_fluid_overlapping_soil(cloud);
   return cloud;

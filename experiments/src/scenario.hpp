@@ -1,25 +1,20 @@
-// Scenario builders (method.md sections 1 and 6): a rectangular tank with wall and dummy layers, a
-// water column on a square lattice, and a soil pile of hexagonally stacked grains, each grain
+// Scenario builders (method.md sections 1 and 6): the tank and the water column (templated on the
+// dimension, tank_builders.hpp) and a soil pile of hexagonally stacked grains, each grain
 // optionally a rigid group of 19 members. Inner tank faces at x = 0, x = W, y = 0; open top; the
 // first fluid centre at (l0/2, l0/2).
+//
+// The pile is 2D only: its config (rows of grains, bottom first, centred at centre_x) describes a
+// plane stack, and a 3D pile would need its own description (layers of close-packed grains); the
+// runner and the MPS step are 2D too, so build_scenario stays ParticleCloud<2>.
 #pragma once
 
 #include "experiments/src/config.hpp"
+#include "experiments/src/tank_builders.hpp"
 #include "operators/particle_cloud.hpp"
 
 #include <vector>
 
 namespace mpslab {
-
-// Number of wall + dummy layers behind each face: they cover the Laplacian reach re_lap l0 of the
-// fluid particle next to the face (centre l0/2 from it), or the configured thickness (in l0) if
-// given.
-int wall_layer_count(const GeometryConfig& geometry, double re_lap);
-
-void add_tank(ParticleCloud<2>& cloud, const GeometryConfig& geometry, double l0, double re_lap,
-              double wall_density);
-void add_water_column(ParticleCloud<2>& cloud, double width, double height, double l0,
-                      double density);
 
 // Grain centres of a pile with the given rows (bottom first), centred at centre_x, resting on y =
 // 0; each grain displaced by up to perturbation * diameter (seeded), spaced so that no two grains
@@ -32,9 +27,6 @@ std::vector<Vec<2>> hexagonal_group_offsets(double member_diameter);
 
 // Adds the pile as free grains or as rigid groups (group id = grain index) per soil.model.
 void add_soil(ParticleCloud<2>& cloud, const SoilConfig& soil);
-
-// Removes fluid particles that overlap a soil particle (centre closer than (L_s + L_f)/2).
-void remove_fluid_overlapping_soil(ParticleCloud<2>& cloud);
 
 // The whole scenario of a config: from the particle file if one is given, else from the builders.
 ParticleCloud<2> build_scenario(const RunConfig& config);

@@ -46,7 +46,7 @@ TEST_CASE("the tank's wall and dummy layers cover re_lap l0", "[scenario]") {
   CHECK(wall_layer_count(g, 2.1) == 2);
   CHECK(wall_layer_count(g, 4.0) == 4);
   ParticleCloud<2> cloud;
-  add_tank(cloud, g, 0.01, 3.1, 1000.0);
+  add_tank(cloud, tank_shape(Vec<2>(0.1, 0.1), g, 3.1), 0.01, 1000.0);
   // The deepest layer centre is 2.5 l0 behind the face: a fluid particle at l0/2 reaches 3.1 l0 -
   // 0.5 l0 = 2.6 l0.
   double deepest = 0;
@@ -66,7 +66,7 @@ TEST_CASE("the tank's wall and dummy layers cover re_lap l0", "[scenario]") {
 
 TEST_CASE("the water column starts at (l0/2, l0/2) on a square lattice", "[scenario]") {
   ParticleCloud<2> cloud;
-  add_water_column(cloud, 0.2, 0.3, 0.005, 1000.0);
+  add_water_column(cloud, Vec<2>(0.2, 0.3), 0.005, 1000.0);
   CHECK(cloud.size() == 40 * 60);
   CHECK(cloud.position.front().x() == Approx(0.0025));
   CHECK(cloud.position.front().y() == Approx(0.0025));
