@@ -1,7 +1,7 @@
-// Tank and fluid-column builders for D = 2 and 3 (tank_builders.hpp). The 2D particle order is the
+// Tank and fluid-column builders for D = 2 and 3 (scenario.hpp). The 2D particle order is the
 // one the 2D builders always had (side walls row by row from the bottom, innermost layer first,
 // then the floor column by column), so 2D runs are unchanged.
-#include "experiments/src/tank_builders.hpp"
+#include "experiments/src/scenario.hpp"
 
 #include <algorithm>
 #include <array>

@@ -2,7 +2,7 @@
 // kind, no two particles closer than l0, wall + dummy layers that give every fluid particle near a
 // face the full lattice neighbourhood within re_lap l0, the fluid lattice positions, and the
 // removal of fluid inside a soil particle.
-#include "experiments/src/tank_builders.hpp"
+#include "experiments/src/scenario.hpp"
 
 #include <catch2/catch.hpp>
 
