@@ -23,8 +23,8 @@ namespace mpslab {
 
 struct PorePressureSoil {
   static constexpr std::string_view name = "pore_pressure";
-  static constexpr std::string_view description =
-      "PPE holds pore pressure only: soil at its DEM velocity, density error vs its start-of-step n";
+  static constexpr std::string_view description = "PPE holds pore pressure only: soil at its DEM "
+                                                  "velocity, density error vs its start-of-step n";
   static constexpr bool pore = true;
 };
 

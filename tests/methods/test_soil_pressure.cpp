@@ -43,8 +43,7 @@ double max_soil_deviation_from_gravity(const ParticleCloud<2>& cloud, const MpsS
   double worst = 0.0;
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (cloud.kind[i] == ParticleKind::soil)
-      worst = std::max(worst,
-                       (step.hydrodynamic_acceleration()[i] - Vec<2>(0.0, -9.81)).norm());
+      worst = std::max(worst, (step.hydrodynamic_acceleration()[i] - Vec<2>(0.0, -9.81)).norm());
   return worst;
 }
 
