@@ -3,6 +3,7 @@
 // particle), soil is not moved by the MPS step, and the pressure solve of a resting column is
 // hydrostatic-like (positive, growing with depth).
 #include "methods/mps_step.hpp"
+#include "tests/methods/walled_tank.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,22 +16,7 @@ namespace {
 // test pass for a wrong reason: under the uniform radius its reference n0 is 0.2 against an actual
 // 2.6, and that source alone pressurised the block.)
 ParticleCloud<2> block_with_grain(double l0) {
-  // A tank 20 l0 wide and 12 l0 high: one wall layer (pressure unknowns), two dummy layers.
-  ParticleCloud<2> cloud;
-  for (int j = -3; j < 12; ++j)
-    for (int i = -3; i < 23; ++i) {
-      if (j >= 0 && i >= 0 && i < 20)
-        continue;
-      const bool wall = j == -1 ? i >= -1 && i <= 20 : (i == -1 || i == 20) && j >= -1;
-      cloud.add(wall ? ParticleKind::wall : ParticleKind::dummy, l0, 1000,
-                Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
-    }
-  for (int j = 0; j < 10; ++j)
-    for (int i = 0; i < 20; ++i)
-      if (i != 10 || j != 5)
-        cloud.add(ParticleKind::fluid, l0, 1000, Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
-  cloud.add(ParticleKind::soil, l0, 2650, Vec<2>(10.5 * l0, 5.5 * l0));
-  return cloud;
+  return test::walled_tank_with_soil_particle(l0, 12, 5);
 }
 
 MpsSettings settings_for(double l0) {

@@ -4,6 +4,7 @@
 // (the kick at the release seen in the seed case). A grain under water still feels buoyancy under
 // pore_pressure.
 #include "methods/mps_step.hpp"
+#include "tests/methods/walled_tank.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -80,22 +81,8 @@ TEST_CASE("mixture: the PPE holds a dry pile up (the release kick)", "[mps_step]
 }
 
 TEST_CASE("pore pressure: a soil particle in still water is buoyed up", "[mps_step][soil]") {
-  // A tank 20 l0 wide: one wall layer (pressure unknowns) and two dummy layers; water 10 l0 deep
-  // with one fluid-size soil particle (a group member) at mid-depth on the lattice.
-  ParticleCloud<2> cloud;
-  for (int j = -3; j < 14; ++j)
-    for (int i = -3; i < 23; ++i) {
-      if (j >= 0 && i >= 0 && i < 20)
-        continue;
-      const bool wall = j == -1 ? i >= -1 && i <= 20 : (i == -1 || i == 20) && j >= -1;
-      cloud.add(wall ? ParticleKind::wall : ParticleKind::dummy, l0, 1000,
-                Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
-    }
-  for (int j = 0; j < 10; ++j)
-    for (int i = 0; i < 20; ++i)
-      if (i != 10 || j != 4)
-        cloud.add(ParticleKind::fluid, l0, 1000, Vec<2>((i + 0.5) * l0, (j + 0.5) * l0));
-  cloud.add(ParticleKind::soil, l0, 2650, Vec<2>(10.5 * l0, 4.5 * l0));
+  // Water 10 l0 deep in a walled tank, one fluid-size soil particle at mid-depth on the lattice.
+  ParticleCloud<2> cloud = test::walled_tank_with_soil_particle(l0, 14, 4);
   MpsSettings s = emps_settings();
   s.operators = OperatorPolicies{};
   s.operators.neighbours = NeighbourParams{2.1, 3.1, l0};
