@@ -40,6 +40,7 @@ MatrixSymmetry symmetry_of(const MpsSettings& s) {
 
 MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
     : settings_(settings), symmetry_(symmetry_of(settings)),
+      pore_pressure_(std::visit([](const auto& p) { return p.pore; }, settings.soil_pressure)),
       solver_(make_linear_solver(settings.solver)) {
   settings_.operators.neighbours.skin = 0.4 * settings_.operators.neighbours.l0;
   NeighbourParams exact = settings_.operators.neighbours;
@@ -123,8 +124,7 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
     Stopwatch watch(times_.neighbours);
     report.neighbour_rebuilt = update_neighbours(cloud);
   }
-  const bool pore = std::visit([](const auto& s) { return s.pore; }, settings_.soil_pressure);
-  if (pore) {
+  if (pore_pressure_) {
     // Soil rows, and wall rows with soil in range, measure their density error against the start
     // of the step (soil_pressure.hpp).
     Stopwatch watch(times_.assembly);
@@ -185,14 +185,13 @@ void MpsStep::explicit_phase(ParticleCloud<2>& cloud, double dt) {
   const Vec<2> g(0.0, -settings_.gravity);
   // Under pore_pressure the soil keeps its DEM velocity in the PPE; its explicit acceleration goes
   // to DEM with the pressure part (soil_pressure.hpp).
-  const bool pore = std::visit([](const auto& s) { return s.pore; }, settings_.soil_pressure);
   a_explicit_.assign(n, Vec<2>::Zero());
   for_each_particle(n, [&](std::size_t i) {
     if (!takes_acceleration(cloud.kind[i])) {
       cloud.velocity[i].setZero();
       return;
     }
-    if (pore && cloud.kind[i] == ParticleKind::soil) {
+    if (pore_pressure_ && cloud.kind[i] == ParticleKind::soil) {
       a_explicit_[i] = lap_u_[i] + g;
       return;
     }
@@ -235,10 +234,8 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
     system_.symmetry = symmetry_;
     std::visit(
         [&](const auto& constraint, const auto& density) {
-          const bool pore =
-              std::visit([](const auto& s) { return s.pore; }, settings_.soil_pressure);
           auto source = [&](std::size_t i) {
-            const bool own = pore && own_reference_[i];
+            const bool own = pore_pressure_ && own_reference_[i];
             return constraint.source(dt, n_[i], own ? n_start_[i] : ref_.n0[i], div_[i]);
           };
           auto factor = [&](std::size_t i, std::size_t j) {

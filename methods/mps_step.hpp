@@ -111,6 +111,7 @@ private:
 
   MpsSettings settings_;
   MatrixSymmetry symmetry_;
+  bool pore_pressure_; // settings_.soil_pressure is PorePressureSoil (soil_pressure.hpp)
   std::unique_ptr<LinearSolver> solver_;
   ReferenceValues ref_;
   NeighbourList<2> list_;
