@@ -84,6 +84,7 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
     Stopwatch watch(times_.neighbours);
     report.neighbour_rebuilt = update_neighbours(cloud);
   }
+  shifting_phase(cloud, report);
   if (pore_pressure_) {
     // Soil rows, and wall rows with soil in range, measure their density error against the start
     // of the step (soil_pressure.hpp).
@@ -125,6 +126,26 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
   check_finite(cloud, step, time);
   report.escaped = remove_escaped(cloud, step, time);
   return report;
+}
+
+void MpsStep::shifting_phase(ParticleCloud<2>& cloud, StepReport& report) {
+  std::visit(
+      [&](const auto& shifting) {
+        if constexpr (std::remove_cvref_t<decltype(shifting)>::active) {
+          Stopwatch watch(times_.neighbours);
+          const std::size_t n = cloud.size();
+          n_.assign(n, 0.0);
+          mpslab::number_density<2>(list_, n_);
+          surface_.assign(n, 0);
+          std::visit(
+              [&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
+              settings_.operators.free_surface);
+          report.largest_shift =
+              shifting.apply(cloud, list_, ref_, surface_, settings_.operators.neighbours.l0);
+          report.neighbour_rebuilt = update_neighbours(cloud) || report.neighbour_rebuilt;
+        }
+      },
+      settings_.shifting);
 }
 
 void MpsStep::explicit_phase(ParticleCloud<2>& cloud, double dt) {

@@ -2,6 +2,7 @@
 // combination of the operator policies (operators/policies.hpp), the step's own policies
 // (step_policies.hpp) and any linear solver.
 //
+//   0. particle shifting (policy, off by default) at r^n
 //   1. neighbour list at r^n (with a skin: searched again only when a particle moved more than
 //   half the skin since the last search, otherwise refreshed; shared by every operator)
 //   2. explicit: u* = u + dt (nu_ij-weighted lap u + g) for fluid (and for soil under the
@@ -45,6 +46,7 @@ struct MpsSettings {
   EscapePolicy escape = RemoveEscaped{};
   SoilPressurePolicy soil_pressure = PorePressureSoil{};
   SoilBoundaryPolicy soil_boundary = DirichletSoilBoundary{};
+  ShiftingPolicy shifting = NoShifting{};
   LinearSolverSettings solver;
   bool warm_start = true;
   bool stop_on_solver_failure = true;
@@ -65,6 +67,7 @@ struct StepReport {
   std::size_t unknowns = 0;
   std::size_t surface = 0;
   std::size_t collisions = 0;
+  double largest_shift = 0.0; // m, particle shifting (particle_shifting.hpp)
   std::size_t escaped = 0;
   bool neighbour_rebuilt = false; // the neighbour list was searched again in this step
 };
@@ -105,6 +108,8 @@ public:
   void remove_particles(const std::vector<char>& removed);
 
 private:
+  // Particle shifting at r^n (particle_shifting.hpp); refreshes the list after a shift.
+  void shifting_phase(ParticleCloud<2>& cloud, StepReport& report);
   void explicit_phase(ParticleCloud<2>& cloud, double dt);
   void pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step,
                       double time);

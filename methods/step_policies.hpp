@@ -1,12 +1,14 @@
 // The MPS step's own policy axes (method.md section 3), one std::variant each, chosen by name like
 // the operator axes (operators/policies.hpp): constraint, collision, density in the PPE, negative
-// pressure, escaped particles, how soil enters the PPE, how a surface grain bounds the fluid.
+// pressure, escaped particles, how soil enters the PPE, how a surface grain bounds the fluid,
+// particle shifting.
 #pragma once
 
 #include "methods/collision.hpp"
 #include "methods/density_constraint.hpp"
 #include "methods/divergence_constraint.hpp"
 #include "methods/mixed_constraint.hpp"
+#include "methods/particle_shifting.hpp"
 #include "methods/ppe_density.hpp"
 #include "methods/soil_boundary.hpp"
 #include "methods/soil_pressure.hpp"
@@ -48,5 +50,6 @@ using NegativePressurePolicy = std::variant<ClampNegativePressure, KeepNegativeP
 using EscapePolicy = std::variant<RemoveEscaped, EscapeIsError>;
 using SoilPressurePolicy = std::variant<PorePressureSoil, MixtureSoil>;
 using SoilBoundaryPolicy = std::variant<DirichletSoilBoundary, SolidFaceSoilBoundary>;
+using ShiftingPolicy = std::variant<NoShifting, FickianShifting>;
 
 } // namespace mpslab

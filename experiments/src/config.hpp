@@ -68,6 +68,7 @@ struct PoliciesConfig {
   std::string negative_pressure = "clamp";
   std::string soil_pressure = "pore_pressure";
   std::string soil_boundary = "dirichlet";
+  std::string shifting = "off";
   std::string escape = "remove";
   double re_n = 2.1;
   double re_lap = 3.1;
@@ -81,8 +82,10 @@ struct PoliciesConfig {
   double mixed_gamma = 0.01;          // density term of the mixed source (public codes 0.01-0.02)
   double mixed_compressibility = 0.0; // alpha of the mixed source, 1/Pa
   double collision_restitution = 0.2;
-  double collision_ratio = 0.5;      // alpha_c
-  double collision_soil_ratio = 0.5; // alpha_c for fluid-soil pairs
+  double collision_ratio = 0.5;       // alpha_c
+  double collision_soil_ratio = 0.5;  // alpha_c for fluid-soil pairs
+  double shifting_coefficient = 0.01; // A of the fickian shifting, dr = -A l0^2 grad C
+  double shifting_max = 0.1;          // largest shift per step, in the particle's diameter
 };
 
 struct SolverConfig {

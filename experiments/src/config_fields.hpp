@@ -100,6 +100,7 @@ void visit_fields(PoliciesConfig& s, Visitor&& v) {
   v("negative_pressure", s.negative_pressure, one_of(policy_names("negative_pressure")));
   v("soil_pressure", s.soil_pressure, one_of(policy_names("soil_pressure")));
   v("soil_boundary", s.soil_boundary, one_of(policy_names("soil_boundary")));
+  v("shifting", s.shifting, one_of(policy_names("shifting")));
   v("escape", s.escape, one_of(policy_names("escape")));
   v("re_n", s.re_n, between(1.0, 10.0));
   v("re_lap", s.re_lap, between(1.0, 10.0));
@@ -114,6 +115,8 @@ void visit_fields(PoliciesConfig& s, Visitor&& v) {
   v("collision_restitution", s.collision_restitution, non_negative(1.0));
   v("collision_ratio", s.collision_ratio, between(0.0, 1.0));
   v("collision_soil_ratio", s.collision_soil_ratio, between(0.0, 1.0));
+  v("shifting_coefficient", s.shifting_coefficient, between(0.0, 1.0));
+  v("shifting_max", s.shifting_max, between(0.0, 0.5));
 }
 
 template <class Visitor>

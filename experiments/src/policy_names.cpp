@@ -31,6 +31,7 @@ std::vector<CatalogueAxis> policy_catalogue() {
   axes.push_back(axis_of<NegativePressurePolicy>("negative_pressure"));
   axes.push_back(axis_of<SoilPressurePolicy>("soil_pressure"));
   axes.push_back(axis_of<SoilBoundaryPolicy>("soil_boundary"));
+  axes.push_back(axis_of<ShiftingPolicy>("shifting"));
   axes.push_back(axis_of<EscapePolicy>("escape"));
   CatalogueAxis solvers{"solver", {}};
   for (const auto& info : linear_solver_list())

@@ -57,6 +57,7 @@ RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) :
                           {"negative_pressure", p.negative_pressure},
                           {"soil_pressure", p.soil_pressure},
                           {"soil_boundary", p.soil_boundary},
+                          {"shifting", p.shifting},
                           {"re_n", p.re_n},
                           {"re_lap", p.re_lap}};
 }

@@ -61,6 +61,11 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
   s.escape = choose<EscapePolicy>("escape", p.escape);
   s.soil_pressure = choose<SoilPressurePolicy>("soil_pressure", p.soil_pressure);
   s.soil_boundary = choose<SoilBoundaryPolicy>("soil_boundary", p.soil_boundary);
+  s.shifting = choose<ShiftingPolicy>("shifting", p.shifting);
+  if (auto* shift = std::get_if<FickianShifting>(&s.shifting)) {
+    shift->coefficient = p.shifting_coefficient;
+    shift->max_shift = p.shifting_max;
+  }
 
   s.solver.name = c.solver.name;
   s.solver.tolerance = c.solver.tolerance;
