@@ -31,10 +31,12 @@ MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
   settings_.operators.neighbours.skin = 0.4 * settings_.operators.neighbours.l0;
   NeighbourParams exact = settings_.operators.neighbours;
   exact.skin = 0.0;
-  if (solid_face_ && std::holds_alternative<CmpsGradient>(settings_.operators.gradient))
+  if (solid_face_ && (std::holds_alternative<CmpsGradient>(settings_.operators.gradient) ||
+                      std::holds_alternative<CorrectedGradient>(settings_.operators.gradient)))
     throw std::invalid_argument(
         "policies.soil_boundary = 'solid_face' needs a gradient linear in p_j - p^_i (classic or "
-        "directional); the CMPS gradient also reads p^_j: choose soil_boundary = 'dirichlet'");
+        "directional); the CMPS gradient also reads p^_j and the corrected one p_i: choose "
+        "soil_boundary = 'dirichlet'");
   ref_ = reference_values<2>(settings_.operators.radius, settings_.operators.weight, cloud, exact);
   // A particle that sees nothing on its reference arrangement has no operators (its n0 divides):
   // a grain much larger than l0 under the uniform radius, whose fluid starts beyond re_n l0.

@@ -93,7 +93,8 @@ void MpsStep::correction_phase(ParticleCloud<2>& cloud, double dt) {
   std::visit(
       [&](const auto& g) {
         pressure_gradient(g, cloud, list_, ref_, cloud.pressure, grad_p_);
-        if constexpr (!std::is_same_v<std::remove_cvref_t<decltype(g)>, CmpsGradient>)
+        using G = std::remove_cvref_t<decltype(g)>;
+        if constexpr (!std::is_same_v<G, CmpsGradient> && !std::is_same_v<G, CorrectedGradient>)
           if (solid_face_)
             apply_solid_face(g, cloud, list_, ref_, face_, cloud.pressure, grad_p_);
       },

@@ -5,7 +5,7 @@
 //   axis          names                                   applied in
 //   radius        uniform, averaged                       build_neighbour_list (with weight)
 //   weight        none, length_ratio, volume_ratio        build_neighbour_list (with radius)
-//   gradient      classic, directional, cmps              pressure_gradient (gradient.hpp)
+//   gradient      classic, directional, cmps, corrected   pressure_gradient (gradient.hpp)
 //   divergence    classic, directional                    divergence (divergence.hpp)
 //   laplacian     classic, instantaneous                  laplacian, laplacian_coefficients
 //   free_surface  number_density, area, area_scaled,      detect_free_surface (free_surface.hpp)
@@ -25,6 +25,7 @@
 
 #include "operators/classic_gradient.hpp"
 #include "operators/cmps_gradient.hpp"
+#include "operators/corrected_gradient.hpp"
 #include "operators/directional_gradient.hpp"
 #include "operators/gradient.hpp"
 
@@ -60,7 +61,8 @@ namespace mpslab {
 
 using RadiusPolicy = std::variant<UniformRadius, AveragedRadius>;
 using WeightPolicy = std::variant<NoWeightScaling, LengthRatioWeight, VolumeRatioWeight>;
-using GradientPolicy = std::variant<ClassicGradient, DirectionalGradient, CmpsGradient>;
+using GradientPolicy =
+    std::variant<ClassicGradient, DirectionalGradient, CmpsGradient, CorrectedGradient>;
 using DivergencePolicy = std::variant<ClassicDivergence, DirectionalDivergence>;
 using LaplacianPolicy = std::variant<ClassicLaplacian, InstantaneousLaplacian>;
 using FreeSurfacePolicy =

@@ -63,7 +63,7 @@ TEMPLATE_LIST_TEST_CASE("gradient of a constant is zero everywhere", "[gradient]
 }
 
 TEMPLATE_TEST_CASE("gradient of a linear field is exact on the lattice interior", "[gradient]",
-                   ClassicGradient, DirectionalGradient) {
+                   ClassicGradient, DirectionalGradient, CorrectedGradient) {
   const ParticleCloud<2> cloud = square_block<2>(20, l0);
   const Vec<2> slope(3.0e4, -1.5e4);
   std::vector<double> p(cloud.size());
@@ -75,6 +75,35 @@ TEMPLATE_TEST_CASE("gradient of a linear field is exact on the lattice interior"
   for (std::size_t i : interior<2>(cloud, 20, l0, 2 * 2.1)) {
     CHECK(grad[i].x() == Approx(slope.x()).epsilon(1e-11));
     CHECK(grad[i].y() == Approx(slope.y()).epsilon(1e-11));
+  }
+}
+
+TEST_CASE("corrected gradient: a linear field is exact on a jittered block, edges included",
+          "[gradient]") {
+  ParticleCloud<2> cloud = square_block<2>(20, l0);
+  jitter(cloud, 0.3, l0, 7);
+  const Vec<2> slope(3.0e4, -1.5e4);
+  std::vector<double> p(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    p[i] = 1.0e3 + slope.dot(cloud.position[i]);
+  for (const bool emps : {false, true}) {
+    const auto grad =
+        emps ? gradient_of(CorrectedGradient{}, cloud, EmpsLists(cloud, params).list,
+                           EmpsLists(cloud, params).ref, p)
+             : gradient_of(CorrectedGradient{}, cloud, ClassicLists(cloud, params).list,
+                           ClassicLists(cloud, params).ref, p);
+    double worst = 0.0;
+    for (const auto& g : grad)
+      worst = std::max(worst, (g - slope).norm() / slope.norm());
+    INFO("emps lists " << emps);
+    CHECK(worst < 1e-10);
+    // The classic gradient on the same arrangement is off by a fraction of the slope.
+    const auto classic = gradient_of(ClassicGradient{}, cloud, ClassicLists(cloud, params).list,
+                                     ClassicLists(cloud, params).ref, p);
+    double classic_worst = 0.0;
+    for (std::size_t i : interior<2>(cloud, 20, l0, 2 * 2.1))
+      classic_worst = std::max(classic_worst, (classic[i] - slope).norm() / slope.norm());
+    CHECK(classic_worst > 0.05);
   }
 }
 
