@@ -13,6 +13,7 @@ std::unique_ptr<LinearSolver> make_eigen_cg_ic(const LinearSolverSettings& setti
 std::unique_ptr<LinearSolver> make_eigen_bicgstab_jacobi(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_eigen_bicgstab_ilut(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_pcg_block_mic(const LinearSolverSettings& settings);
+std::unique_ptr<LinearSolver> make_pcg_symmetrised_mic(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_cholmod(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_umfpack(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_petsc(const LinearSolverSettings& settings);

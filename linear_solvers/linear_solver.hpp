@@ -59,6 +59,9 @@ struct LinearSolverInfo {
   std::string name;
   std::string description;
   bool needs_symmetric;
+  // A general matrix is taken only if a positive row scaling makes it symmetric
+  // (row_symmetrisation.hpp); others are refused.
+  bool needs_symmetrisable = false;
 };
 
 // Every registered solver, in a stable order.

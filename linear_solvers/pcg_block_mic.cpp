@@ -10,8 +10,16 @@
 // O(nnz) (the partition too), cheap enough to redo every step; x on entry is the warm start.
 // Every kernel is OpenMP-parallel over fixed row ranges and every dot product is summed in a fixed
 // order, so the result depends on the thread count only.
+//
+// pcg_symmetrised_mic: the same CG for a general matrix that a row scaling makes symmetric (the
+// EMPS PPE, row_symmetrisation.hpp): it runs on S = diag(e) A, S x = diag(e) b (same x), with the
+// DIC of S, and stops on the residual of the original system, ||b - Ax|| = ||diag(e)^{-1} (e b -
+// S x)||, so the tolerance means what it means for every other solver. S is a scaled copy of A
+// (nnz values and indices); a matrix declared symmetric runs exactly as in pcg_block_mic, and a
+// general matrix with no such scaling is refused.
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/block_incomplete_cholesky.hpp"
+#include "linear_solvers/row_symmetrisation.hpp"
 #include "linear_solvers/solver_support.hpp"
 
 #include <omp.h>
@@ -45,16 +53,35 @@ double ordered_sum(int n, int threads, std::vector<double>& partial, F&& f) {
 
 class PcgBlockMic final : public LinearSolver {
 public:
-  explicit PcgBlockMic(const LinearSolverSettings& settings) : settings_(settings) {}
+  PcgBlockMic(const LinearSolverSettings& settings, bool symmetrise)
+      : settings_(settings), symmetrise_(symmetrise) {}
 
   void compute(const SparseMatrix& A, MatrixSymmetry symmetry) override {
     detail::require_square(A, name());
-    detail::require_symmetric(symmetry, name(), "conjugate gradients needs a symmetric matrix");
+    if (!symmetrise_)
+      detail::require_symmetric(symmetry, name(), "conjugate gradients needs a symmetric matrix");
     computed_ = false;
+    inverse_scale_.clear();
     // The caller's matrix is used in place (no copy: it is the largest array of the solve) when
     // it is compressed, as the PPE assembly leaves it; it must then outlive the solves, as
     // PETSc's KSPSetOperators asks.
-    if (A.isCompressed()) {
+    if (symmetry == MatrixSymmetry::general) {
+      own_ = A;
+      own_.makeCompressed();
+      if (!symmetrisation_.find(own_))
+        throw SolverRefusal(name() + " refuses a general matrix that no positive row scaling "
+                                     "makes symmetric (e_i a_ij = e_j a_ji); use "
+                                     "eigen_bicgstab_ilut, umfpack or petsc");
+      const auto& e = symmetrisation_.scale();
+      inverse_scale_.resize(e.size());
+      for (Eigen::Index i = 0; i < own_.outerSize(); ++i) {
+        const auto row = static_cast<std::size_t>(i);
+        inverse_scale_[row] = 1.0 / e[row];
+        for (int p = own_.outerIndexPtr()[i]; p < own_.outerIndexPtr()[i + 1]; ++p)
+          own_.valuePtr()[p] *= e[row];
+      }
+      A_ = &own_;
+    } else if (A.isCompressed()) {
       A_ = &A;
       own_ = SparseMatrix();
     } else {
@@ -80,7 +107,8 @@ public:
     q_.resize(n);
     const double b_norm =
         std::sqrt(ordered_sum(n, threads_, partial_, [&](int i) { return b[i] * b[i]; }));
-    result.relative_residual = residual(b, x) / b_norm;
+    const Eigen::VectorXd& rhs = scaled_rhs(b);
+    result.relative_residual = residual(rhs, x) / b_norm;
     for (int run = 0; run <= detail::max_true_residual_restarts; ++run) {
       if (result.relative_residual <= settings_.tolerance)
         break;
@@ -89,7 +117,7 @@ public:
         break;
       const int done = iterate(x, b_norm, budget);
       result.iterations += done;
-      result.relative_residual = residual(b, x) / b_norm;
+      result.relative_residual = residual(rhs, x) / b_norm;
       if (!std::isfinite(result.relative_residual) || done == 0)
         break;
     }
@@ -98,10 +126,17 @@ public:
     return result;
   }
 
-  std::string name() const override { return "pcg_block_mic"; }
+  std::string name() const override {
+    return symmetrise_ ? "pcg_symmetrised_mic" : "pcg_block_mic";
+  }
 
   std::string describe() const override {
-    return "mpslab conjugate gradients, block-parallel modified diagonal incomplete Cholesky (DIC) "
+    const std::string on = inverse_scale_.empty()
+                               ? ""
+                               : " on the row-scaled symmetric diag(e) A (max mismatch " +
+                                     detail::format_double(symmetrisation_.mismatch()) + ")";
+    return "mpslab conjugate gradients" + on +
+           ", block-parallel modified diagonal incomplete Cholesky (DIC) "
            "(omega " +
            detail::format_double(relaxation) + ", " + std::to_string(threads_) +
            (threads_ == 1 ? " block" : " level-set blocks and a separator") +
@@ -110,12 +145,29 @@ public:
   }
 
 private:
-  // r = b - A x; returns ||r||.
+  // diag(e) b when A was scaled, else b itself.
+  const Eigen::VectorXd& scaled_rhs(const Eigen::VectorXd& b) {
+    if (inverse_scale_.empty())
+      return b;
+    const auto& e = symmetrisation_.scale();
+    rhs_.resize(b.size());
+    for (Eigen::Index i = 0; i < b.size(); ++i)
+      rhs_[i] = e[static_cast<std::size_t>(i)] * b[i];
+    return rhs_;
+  }
+
+  // The residual of the original system from that of the scaled one, r_i / e_i (r_i unscaled).
+  double original(int i, double ri) const {
+    return inverse_scale_.empty() ? ri : ri * inverse_scale_[static_cast<std::size_t>(i)];
+  }
+
+  // r = b - A x (A and b as solved, i.e. scaled); returns the norm of the original residual.
   double residual(const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
     return std::sqrt(ordered_sum(static_cast<int>(b.size()), threads_, partial_, [&](int i) {
       const double ri = b[i] - row_times(i, x.data());
       r_[i] = ri;
-      return ri * ri;
+      const double oi = original(i, ri);
+      return oi * oi;
     }));
   }
 
@@ -146,7 +198,8 @@ private:
       const double rr = ordered_sum(n, threads_, partial_, [&](int i) {
         x[i] += alpha * p_[i];
         r_[i] -= alpha * q_[i];
-        return r_[i] * r_[i];
+        const double oi = original(i, r_[i]);
+        return oi * oi;
       });
       if (std::sqrt(rr) <= target || !std::isfinite(rr))
         return k;
@@ -161,8 +214,12 @@ private:
   }
 
   LinearSolverSettings settings_;
+  bool symmetrise_;
   const SparseMatrix* A_ = nullptr; // the caller's matrix, or own_
-  SparseMatrix own_;
+  SparseMatrix own_;                // a copy, or diag(e) A
+  RowSymmetrisation symmetrisation_;
+  std::vector<double> inverse_scale_; // 1 / e_i, empty when A is solved as given
+  Eigen::VectorXd rhs_;
   BlockIncompleteCholesky preconditioner_;
   int threads_ = 1;
   Eigen::VectorXd r_, z_, p_, q_;
@@ -173,7 +230,11 @@ private:
 } // namespace
 
 std::unique_ptr<LinearSolver> make_pcg_block_mic(const LinearSolverSettings& settings) {
-  return std::make_unique<PcgBlockMic>(settings);
+  return std::make_unique<PcgBlockMic>(settings, false);
+}
+
+std::unique_ptr<LinearSolver> make_pcg_symmetrised_mic(const LinearSolverSettings& settings) {
+  return std::make_unique<PcgBlockMic>(settings, true);
 }
 
 } // namespace mpslab

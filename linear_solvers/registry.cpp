@@ -13,25 +13,32 @@ struct RegistryEntry {
   const char* name;
   const char* description;
   bool needs_symmetric;
+  bool needs_symmetrisable; // a general matrix must be symmetric after a row scaling
   std::unique_ptr<LinearSolver> (*make)(const LinearSolverSettings&);
 };
 
 constexpr std::array registry{
     RegistryEntry{"eigen_cg_jacobi", "Eigen conjugate gradients, Jacobi preconditioner", true,
-                  make_eigen_cg_jacobi},
-    RegistryEntry{"eigen_cg_ic", "Eigen conjugate gradients, incomplete Cholesky", true,
+                  false, make_eigen_cg_jacobi},
+    RegistryEntry{"eigen_cg_ic", "Eigen conjugate gradients, incomplete Cholesky", true, false,
                   make_eigen_cg_ic},
-    RegistryEntry{"eigen_bicgstab_jacobi", "Eigen BiCGSTAB, Jacobi preconditioner", false,
+    RegistryEntry{"eigen_bicgstab_jacobi", "Eigen BiCGSTAB, Jacobi preconditioner", false, false,
                   make_eigen_bicgstab_jacobi},
     RegistryEntry{"eigen_bicgstab_ilut", "Eigen BiCGSTAB, incomplete LU with threshold (ILUT)",
-                  false, make_eigen_bicgstab_ilut},
+                  false, false, make_eigen_bicgstab_ilut},
     RegistryEntry{"pcg_block_mic",
                   "mpslab conjugate gradients, block-parallel modified incomplete Cholesky", true,
-                  make_pcg_block_mic},
-    RegistryEntry{"cholmod", "SuiteSparse CHOLMOD supernodal Cholesky, direct", true, make_cholmod},
-    RegistryEntry{"umfpack", "SuiteSparse UMFPACK multifrontal LU, direct", false, make_umfpack},
+                  false, make_pcg_block_mic},
+    RegistryEntry{"pcg_symmetrised_mic",
+                  "mpslab conjugate gradients on the row-scaled symmetric form diag(e) A (EMPS), "
+                  "block-parallel modified incomplete Cholesky",
+                  false, true, make_pcg_symmetrised_mic},
+    RegistryEntry{"cholmod", "SuiteSparse CHOLMOD supernodal Cholesky, direct", true, false,
+                  make_cholmod},
+    RegistryEntry{"umfpack", "SuiteSparse UMFPACK multifrontal LU, direct", false, false,
+                  make_umfpack},
     RegistryEntry{"petsc", "PETSc KSP, MPI-distributed; method and PC from -ppe_ options", false,
-                  make_petsc},
+                  false, make_petsc},
 };
 
 } // namespace
@@ -39,7 +46,8 @@ constexpr std::array registry{
 std::vector<LinearSolverInfo> linear_solver_list() {
   std::vector<LinearSolverInfo> list;
   for (const auto& entry : registry)
-    list.push_back({entry.name, entry.description, entry.needs_symmetric});
+    list.push_back(
+        {entry.name, entry.description, entry.needs_symmetric, entry.needs_symmetrisable});
   return list;
 }
 

@@ -35,7 +35,10 @@ std::vector<CatalogueAxis> policy_catalogue() {
   CatalogueAxis solvers{"solver", {}};
   for (const auto& info : linear_solver_list())
     solvers.entries.push_back(
-        {info.name, info.description + (info.needs_symmetric ? " [symmetric matrices only]" : "")});
+        {info.name, info.description + (info.needs_symmetric ? " [symmetric matrices only]"
+                                        : info.needs_symmetrisable
+                                            ? " [symmetric or row-scaled symmetric matrices only]"
+                                            : "")});
   axes.push_back(std::move(solvers));
   return axes;
 }

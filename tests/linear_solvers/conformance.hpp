@@ -5,6 +5,7 @@
 #pragma once
 
 #include "linear_solvers/linear_solver.hpp"
+#include "linear_solvers/row_symmetrisation.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/SparseLU>
@@ -52,12 +53,17 @@ inline double condition_number(const SparseMatrix& A) {
   return sigma_max * inverse_sigma_min;
 }
 
-inline bool solver_must_refuse(const std::string& name, MatrixSymmetry symmetry) {
+// A symmetric-only solver refuses every general matrix; a row-symmetrising one
+// (pcg_symmetrised_mic) the general matrices with no positive row scaling to a symmetric one (here:
+// a Dirichlet row that keeps its column in the other rows, an entry without its transposed
+// partner).
+inline bool solver_must_refuse(const std::string& name, MatrixSymmetry symmetry,
+                               const SparseMatrix& A) {
   if (symmetry == MatrixSymmetry::symmetric)
     return false;
   for (const auto& info : linear_solver_list())
     if (info.name == name)
-      return info.needs_symmetric;
+      return info.needs_symmetric || (info.needs_symmetrisable && !RowSymmetrisation().find(A));
   return false;
 }
 
@@ -67,7 +73,8 @@ inline void check_conformance(const LinearSolverSettings& settings, const Sparse
 
 inline void check_conformance(const LinearSolverSettings& settings, const SparseMatrix& A,
                               MatrixSymmetry symmetry, const Eigen::VectorXd& b, double kappa) {
-  check_conformance(settings, A, symmetry, b, kappa, solver_must_refuse(settings.name, symmetry));
+  check_conformance(settings, A, symmetry, b, kappa,
+                    solver_must_refuse(settings.name, symmetry, A));
 }
 
 inline void check_conformance(const LinearSolverSettings& settings, const SparseMatrix& A,

@@ -28,8 +28,9 @@ LinearSolverSettings settings_for(const std::string& name) {
 
 TEST_CASE("registry lists every backend once, each with a description", "[linear_solvers]") {
   const auto list = linear_solver_list();
-  for (const char* name : {"eigen_cg_jacobi", "eigen_cg_ic", "eigen_bicgstab_jacobi",
-                           "eigen_bicgstab_ilut", "cholmod", "umfpack", "petsc"}) {
+  for (const char* name :
+       {"eigen_cg_jacobi", "eigen_cg_ic", "eigen_bicgstab_jacobi", "eigen_bicgstab_ilut",
+        "pcg_block_mic", "pcg_symmetrised_mic", "cholmod", "umfpack", "petsc"}) {
     INFO(name);
     CHECK(is_linear_solver(name));
   }
@@ -57,8 +58,12 @@ TEST_CASE("an unknown solver name is an error listing the valid names", "[linear
 TEST_CASE("conformance: every solver on classic and EMPS-like PPE matrices", "[linear_solvers]") {
   const auto kind = GENERATE(PpeKind::classic, PpeKind::emps);
   const unsigned long seed = GENERATE(1ul, 2ul);
-  const auto system = make_ppe_test_matrix(kind, 36, 28, seed);
-  INFO("matrix " << (kind == PpeKind::classic ? "classic" : "emps") << ", seed " << seed);
+  // Without Dirichlet rows the EMPS-like matrix is row-scaled symmetric (as the MPS step's PPE,
+  // whose surface particles are no unknowns); with them it is not.
+  const double dirichlet_fraction = GENERATE(0.1, 0.0);
+  const auto system = make_ppe_test_matrix(kind, 36, 28, seed, dirichlet_fraction);
+  INFO("matrix " << (kind == PpeKind::classic ? "classic" : "emps") << ", seed " << seed
+                 << ", Dirichlet fraction " << dirichlet_fraction);
   REQUIRE(system.A.rows() > 400);
   const Eigen::VectorXd b = random_vector(static_cast<int>(system.A.rows()), seed + 100);
   const double kappa = condition_number(system.A);
