@@ -4,6 +4,7 @@
 #   experiments/benchmarks/run.sh BUILD_DIR [OUT_DIR]      (OUT_DIR default /tmp/mpslab_bench)
 #   BENCH_REPEATS=3 BENCH_SCALING="1e4 1e5 1e6" BENCH_SKIP="textbook scaling sizes" \
 #     experiments/benchmarks/run.sh build        (BENCH_SKIP: parts to leave out)
+#   BENCH_SIZES_REPEATS=5 BENCH_SIZES_SOLVER=pcg_symmetrised_mic BENCH_SIZES_FORMER_SOLVER=eigen_bicgstab_ilut
 #
 # 1. Textbook dam break (experiments/textbook_dam_break/, 1,000 steps): timing.us_per_particle_step on 1 and 2
 #    OpenMP threads (median of BENCH_REPEATS runs, interleaved), the phase split, the PPE iterations, the final
@@ -13,7 +14,10 @@
 #    steps), PETSc GAMG and pcg_block_mic: time per step, peak RSS per particle, and the fitted exponent of time
 #    per step against N.
 # 3. Particle sizes: the seed's non-uniform model and the size-ratio-10 cloud against the uniform-group cloud run
-#    with the same (EMPS) operators and solver, a short run during the dry settling: us per particle-step.
+#    with the same (EMPS) operators and the same solver (BENCH_SIZES_SOLVER, default pcg_symmetrised_mic), 0.05 s
+#    of the dry settling, BENCH_SIZES_REPEATS (default 5) interleaved runs: median us per particle-step, the phase
+#    split, PPE iterations and unknowns per particle, the ratio to the uniform cloud; then one run each with
+#    BENCH_SIZES_FORMER_SOLVER (default eigen_bicgstab_ilut) for comparison.
 # Always quote the load average printed at the top: on a shared machine every figure is an upper bound.
 set -euo pipefail
 
@@ -24,6 +28,9 @@ MPSLAB=$(cd "$BUILD" && pwd)/mpslab
 REPEATS=${BENCH_REPEATS:-3}
 SCALING=${BENCH_SCALING:-"1e4 1e5 1e6"}
 SKIP=${BENCH_SKIP:-}
+SIZES_REPEATS=${BENCH_SIZES_REPEATS:-5}
+SIZES_SOLVER=${BENCH_SIZES_SOLVER:-pcg_symmetrised_mic}
+SIZES_FORMER_SOLVER=${BENCH_SIZES_FORMER_SOLVER:-eigen_bicgstab_ilut}
 PY=/usr/bin/python3
 mkdir -p "$OUT"
 cd "$ROOT"
@@ -67,15 +74,32 @@ if [[ $SKIP != *scaling* ]]; then
 fi
 
 if [[ $SKIP != *sizes* ]]; then
+  # All three clouds with the same EMPS policies and the same solver (set explicitly, whatever the configs say);
+  # BENCH_SIZES_REPEATS interleaved runs each, then one run each with the former solver for the ratio.
   EMPS=(--set policies.radius=averaged --set policies.weight=length_ratio
     --set policies.gradient=directional --set policies.divergence=directional
     --set policies.laplacian=instantaneous --set policies.free_surface=area
-    --set policies.constraint=divergence --set solver.name=eigen_bicgstab_ilut)
+    --set policies.constraint=divergence)
   short=(--set time.end=0.05 --set "output.snapshot_times=[]")
-  run sizes_uniform_group 1 experiments/seed_comparison/uniform_group.toml "${short[@]}" "${EMPS[@]}"
-  run sizes_non_uniform 1 experiments/seed_comparison/non_uniform.toml "${short[@]}"
-  run sizes_ratio_10 1 experiments/seed_comparison/size_ratio_10.toml "${short[@]}"
+  sizes_cloud() { # sizes_cloud CLOUD SOLVER TAG
+    local config
+    case $1 in
+    uniform_group) config=uniform_group ;;
+    non_uniform) config=non_uniform ;;
+    ratio_10) config=size_ratio_10 ;;
+    esac
+    run "sizes_${1}_$3" 1 "experiments/seed_comparison/$config.toml" "${short[@]}" "${EMPS[@]}" \
+      --set "solver.name=$2"
+  }
+  for k in $(seq 1 "$SIZES_REPEATS"); do
+    for cloud in uniform_group non_uniform ratio_10; do
+      sizes_cloud "$cloud" "$SIZES_SOLVER" "$k"
+    done
+  done
+  for cloud in uniform_group non_uniform ratio_10; do
+    sizes_cloud "$cloud" "$SIZES_FORMER_SOLVER" former
+  done
 fi
 
 echo "# load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
-$PY "$ROOT/experiments/benchmarks/table.py" "$OUT" "$REPEATS" "$SCALING"
+BENCH_SIZES_REPEATS=$SIZES_REPEATS $PY "$ROOT/experiments/benchmarks/table.py" "$OUT" "$REPEATS" "$SCALING"

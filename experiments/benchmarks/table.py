@@ -10,6 +10,7 @@ of log(time per step) against log(N); the marginal memory is d(peak RSS)/dN betw
 import csv
 import json
 import math
+import os
 import statistics
 import sys
 from pathlib import Path
@@ -96,19 +97,37 @@ if any(s for _, s, _ in scaling):
         print(f"\n{solver}: time per step ~ N^{slope:.2f}; marginal memory between the two largest N "
               f"{(m2 - m1) / (n2 - n1):.0f} bytes/particle")
 
-sizes = [("uniform-group cloud, EMPS operators", "sizes_uniform_group"),
-         ("non-uniform (30 grains of 5 l0)", "sizes_non_uniform"), ("size ratio 10 (6 grains of 10 l0)",
-                                                                   "sizes_ratio_10")]
-if any(load(name) for _, name in sizes):
-    print("\n## Particle sizes (EMPS operators, BiCGSTAB-ILUT, 0.05 s of the dry settling, 1 thread)\n")
-    print("| cloud | particles | steps | us/particle-step | neighbours us/particle-step | "
-          "solve us/particle-step |")
-    print("|---|---|---|---|---|---|")
-    for label, name in sizes:
-        s = load(name)
-        if not s or s.get("status") != "completed":
-            print(f"| {label} | | failed | | | |")
-            continue
-        t = s["timing"]
-        print(f"| {label} | {s['counts']['total']} | {s['steps']} | {t['us_per_particle_step']:.2f} | "
-              f"{per_particle_step(s, t['neighbours']):.2f} | {per_particle_step(s, t['solve']):.2f} |")
+SIZES_REPEATS = int(os.environ.get("BENCH_SIZES_REPEATS", "5"))
+sizes = [("uniform-group cloud (570 soil particles of l0 in 30 groups)", "uniform_group"),
+         ("non-uniform, the seed's model (30 grains of 5 l0)", "non_uniform"),
+         ("size ratio 10 (6 grains of 10 l0)", "ratio_10")]
+
+
+def sizes_runs(cloud, tags):
+    runs = [load(f"sizes_{cloud}_{tag}") for tag in tags]
+    return [r for r in runs if r and r.get("status") == "completed"]
+
+
+if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
+    print("\n## Particle sizes (same EMPS operators and solver, 0.05 s of the dry settling, 1 thread)\n")
+    print("| cloud | solver | particles | steps | us/particle-step, median (runs) | vs uniform | "
+          "neighbours / solve / other us/particle-step | PPE iterations | unknowns per particle |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for tags in ([str(k) for k in range(1, SIZES_REPEATS + 1)], ["former"]):
+        uniform = None
+        for label, cloud in sizes:
+            runs = sizes_runs(cloud, tags)
+            if not runs:
+                print(f"| {label} | | | | failed | | | | |")
+                continue
+            us = statistics.median(r["timing"]["us_per_particle_step"] for r in runs)
+            uniform = us if cloud == "uniform_group" else uniform
+            ratio = f"{us / uniform:.2f}x" if uniform else "-"
+            split = [statistics.median(per_particle_step(r, r["timing"][k]) for r in runs)
+                     for k in ("neighbours", "solve")]
+            other = us - sum(split)
+            s = runs[0]
+            spread = ", ".join(f"{r['timing']['us_per_particle_step']:.2f}" for r in runs)
+            print(f"| {label} | {s['ppe']['solver']} | {s['counts']['total']} | {s['steps']} | **{us:.2f}** "
+                  f"({spread}) | {ratio} | {split[0]:.2f} / {split[1]:.2f} / {other:.2f} | "
+                  f"{s['ppe']['iterations_mean']:.1f} | {s['ppe']['unknowns_mean'] / s['counts']['total']:.3f} |")
