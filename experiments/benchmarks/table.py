@@ -111,14 +111,15 @@ def sizes_runs(cloud, tags):
 if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
     print("\n## Particle sizes (same EMPS operators and solver, 0.05 s of the dry settling, 1 thread)\n")
     print("| cloud | solver | particles | steps | us/particle-step, median (runs) | vs uniform | "
-          "neighbours / solve / other us/particle-step | PPE iterations | unknowns per particle |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "neighbours / solve / other us/particle-step | PPE iterations | unknowns per particle | "
+          "step loop s / CPU s whole run (set-up included) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for tags in ([str(k) for k in range(1, SIZES_REPEATS + 1)], ["former"]):
         uniform = None
         for label, cloud in sizes:
             runs = sizes_runs(cloud, tags)
             if not runs:
-                print(f"| {label} | | | | failed | | | | |")
+                print(f"| {label} | | | | failed | | | | | |")
                 continue
             us = statistics.median(r["timing"]["us_per_particle_step"] for r in runs)
             uniform = us if cloud == "uniform_group" else uniform
@@ -126,8 +127,11 @@ if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
             split = [statistics.median(per_particle_step(r, r["timing"][k]) for r in runs)
                      for k in ("neighbours", "solve")]
             other = us - sum(split)
+            loop = statistics.median(r["timing"]["step_loop"] for r in runs)
+            cpu = statistics.median(r["cpu_s"] for r in runs)
             s = runs[0]
             spread = ", ".join(f"{r['timing']['us_per_particle_step']:.2f}" for r in runs)
             print(f"| {label} | {s['ppe']['solver']} | {s['counts']['total']} | {s['steps']} | **{us:.2f}** "
                   f"({spread}) | {ratio} | {split[0]:.2f} / {split[1]:.2f} / {other:.2f} | "
-                  f"{s['ppe']['iterations_mean']:.1f} | {s['ppe']['unknowns_mean'] / s['counts']['total']:.3f} |")
+                  f"{s['ppe']['iterations_mean']:.1f} | {s['ppe']['unknowns_mean'] / s['counts']['total']:.3f} | "
+                  f"{loop:.2f} / {cpu:.2f} |")
