@@ -14,10 +14,10 @@
 #    steps), PETSc GAMG and pcg_block_mic: time per step, peak RSS per particle, and the fitted exponent of time
 #    per step against N.
 # 3. Particle sizes: the seed's non-uniform model and the size-ratio-10 cloud against the uniform-group cloud run
-#    with the same (EMPS) operators and the same solver (BENCH_SIZES_SOLVER, default pcg_symmetrised_mic), 0.05 s
-#    of the dry settling, BENCH_SIZES_REPEATS (default 5) interleaved runs: median us per particle-step, the phase
-#    split, PPE iterations and unknowns per particle, the ratio to the uniform cloud; then one run each with
-#    BENCH_SIZES_FORMER_SOLVER (default eigen_bicgstab_ilut) for comparison.
+#    with the same (EMPS) operators and the same solver (BENCH_SIZES_SOLVER, default pcg_symmetrised_mic), the
+#    first 0.05 s after the release (the front has not reached the pile yet), BENCH_SIZES_REPEATS (default 5)
+#    interleaved runs: median us per particle-step, the phase split, PPE iterations and unknowns per particle, the
+#    ratio to the uniform cloud; then one run each with BENCH_SIZES_FORMER_SOLVER (default eigen_bicgstab_ilut).
 # Always quote the load average printed at the top: on a shared machine every figure is an upper bound.
 set -euo pipefail
 

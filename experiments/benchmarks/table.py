@@ -109,7 +109,7 @@ def sizes_runs(cloud, tags):
 
 
 if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
-    print("\n## Particle sizes (same EMPS operators and solver, 0.05 s of the dry settling, 1 thread)\n")
+    print("\n## Particle sizes (same EMPS operators and solver, the first 0.05 s after the release, before the front reaches the pile, 1 thread)\n")
     print("| cloud | solver | particles | steps | us/particle-step, median (runs) | vs uniform | "
           "neighbours / solve / other us/particle-step | PPE iterations | unknowns per particle | "
           "step loop s / CPU s whole run (set-up included) |")
