@@ -101,7 +101,7 @@ int list_command(std::ostream& out) {
   for (const auto& axis : policy_catalogue()) {
     out << axis.axis << ":\n";
     for (const auto& e : axis.entries)
-      out << fmt::format("  {:<18} {}\n", e.name, e.description);
+      out << fmt::format("  {:<20} {}\n", e.name, e.description);
   }
   return 0;
 }
