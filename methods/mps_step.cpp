@@ -10,11 +10,17 @@
 namespace mpslab {
 namespace {
 
+// A solid face leaves the fluid-grain pair out of the fluid row only (ppe_system.hpp): one-sided,
+// so no row scaling makes that matrix symmetric.
+bool solid_face_of(const MpsSettings& s) {
+  return std::visit([](const auto& b) { return b.solid_face; }, s.soil_boundary);
+}
+
 MatrixSymmetry symmetry_of(const MpsSettings& s) {
   const bool density_symmetric =
       std::visit([](const auto& d) { return d.symmetric; }, s.ppe_density);
   return ppe_matrix_symmetric(s.operators.radius, s.operators.weight, s.operators.laplacian) &&
-                 density_symmetric
+                 density_symmetric && !solid_face_of(s)
              ? MatrixSymmetry::symmetric
              : MatrixSymmetry::general;
 }
@@ -24,7 +30,7 @@ MatrixSymmetry symmetry_of(const MpsSettings& s) {
 MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
     : settings_(settings), symmetry_(symmetry_of(settings)),
       pore_pressure_(std::visit([](const auto& p) { return p.pore; }, settings.soil_pressure)),
-      solid_face_(std::visit([](const auto& b) { return b.solid_face; }, settings.soil_boundary) &&
+      solid_face_(solid_face_of(settings) &&
                   std::any_of(cloud.kind.begin(), cloud.kind.end(),
                               [](ParticleKind k) { return k == ParticleKind::soil; })),
       solver_(make_linear_solver(settings.solver)) {
@@ -37,6 +43,14 @@ MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
         "policies.soil_boundary = 'solid_face' needs a gradient linear in p_j - p^_i (classic or "
         "directional); the CMPS gradient also reads p^_j and the corrected one p_i: choose "
         "soil_boundary = 'dirichlet'");
+  if (solid_face_)
+    for (const auto& info : linear_solver_list())
+      if (info.name == settings_.solver.name && (info.needs_symmetric || info.needs_symmetrisable))
+        throw std::invalid_argument(fmt::format(
+            "policies.soil_boundary = 'solid_face' makes the PPE matrix non-symmetric (a face is "
+            "left out of its fluid rows only), which no row scaling repairs; solver.name = '{}' "
+            "needs {} matrix: choose a general solver, e.g. eigen_bicgstab_ilut",
+            info.name, info.needs_symmetric ? "a symmetric" : "a symmetrisable"));
   ref_ = reference_values<2>(settings_.operators.radius, settings_.operators.weight, cloud, exact);
   // A particle that sees nothing on its reference arrangement has no operators (its n0 divides):
   // a grain much larger than l0 under the uniform radius, whose fluid starts beyond re_n l0.
