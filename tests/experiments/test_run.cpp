@@ -112,6 +112,25 @@ TEST_CASE("coarse dam break follows Martin & Moyce (classic and EMPS)", "[run][r
   CHECK(std::abs(w["area_drift"].get<double>()) < 0.15);
 }
 
+TEST_CASE("coarse dam break with particle shifting (mixed source)", "[run][regression]") {
+  // Measured at this resolution (session 4): rms 0.095, shifted 0.035, area drift -5.1 % with
+  // shifting against 0.094, 0.038, -7.4 % without; the bounds are those of the unshifted runs
+  // above.
+  const auto s = run("dam_mixed_shifting",
+                     coarse_dam_break + std::vector<std::string>{"policies.constraint=mixed",
+                                                                 "policies.shifting=fickian"});
+  const auto& v = s["validation"];
+  WARN("mixed + shifting: rms " << v["martin_moyce_rms_rel_error"] << ", shifted "
+                                << v["martin_moyce_shifted_rms_rel_error"] << ", volume drift "
+                                << v["volume_drift"] << ", area drift " << v["area_drift"]);
+  CHECK(s["policies"]["shifting"] == "fickian");
+  CHECK(v["martin_moyce_rms_rel_error"].get<double>() < 0.25);
+  CHECK(v["martin_moyce_shifted_rms_rel_error"].get<double>() < 0.08);
+  CHECK(std::abs(v["volume_drift"].get<double>()) < 0.05);
+  CHECK(std::abs(v["area_drift"].get<double>()) < 0.15);
+  CHECK(s["escaped"] == 0);
+}
+
 TEST_CASE("coarse hydrostatic tank: probe pressure near rho g h", "[run][regression]") {
   for (const std::string constraint : {"density", "divergence", "mixed"}) {
     const auto s = run("hydro_" + constraint,
