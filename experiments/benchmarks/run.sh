@@ -87,12 +87,15 @@ if [[ $SKIP != *sizes* ]]; then
     uniform_group) config=uniform_group ;;
     non_uniform) config=non_uniform ;;
     ratio_10) config=size_ratio_10 ;;
+    water_only) config=non_uniform ;; # the same tank and water without soil: a uniform cloud of 3,258
     esac
+    local extra=()
+    [[ $1 == water_only ]] && extra=(--set soil.model=none)
     run "sizes_${1}_$3" 1 "experiments/seed_comparison/$config.toml" "${short[@]}" "${EMPS[@]}" \
-      --set "solver.name=$2"
+      --set "solver.name=$2" "${extra[@]}"
   }
   for k in $(seq 1 "$SIZES_REPEATS"); do
-    for cloud in uniform_group non_uniform ratio_10; do
+    for cloud in uniform_group non_uniform ratio_10 water_only; do
       sizes_cloud "$cloud" "$SIZES_SOLVER" "$k"
     done
   done

@@ -100,7 +100,8 @@ if any(s for _, s, _ in scaling):
 SIZES_REPEATS = int(os.environ.get("BENCH_SIZES_REPEATS", "5"))
 sizes = [("uniform-group cloud (570 soil particles of l0 in 30 groups)", "uniform_group"),
          ("non-uniform, the seed's model (30 grains of 5 l0)", "non_uniform"),
-         ("size ratio 10 (6 grains of 10 l0)", "ratio_10")]
+         ("size ratio 10 (6 grains of 10 l0)", "ratio_10"),
+         ("water only (the same tank and water, no soil: a uniform cloud of about the same count)", "water_only")]
 
 
 def sizes_runs(cloud, tags):
@@ -110,20 +111,26 @@ def sizes_runs(cloud, tags):
 
 if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
     print("\n## Particle sizes (same EMPS operators and solver, the first 0.05 s after the release, before the front reaches the pile, 1 thread)\n")
-    print("| cloud | solver | particles | steps | us/particle-step, median (runs) | vs uniform | "
+    print("| cloud | solver | particles | steps | us/particle-step, median (runs) | vs uniform-group | vs water only | "
           "neighbours / solve / other us/particle-step | PPE iterations | unknowns per particle | "
           "step loop s / CPU s whole run (set-up included) |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+
+    def median_us(cloud, tags):
+        runs = sizes_runs(cloud, tags)
+        return statistics.median(r["timing"]["us_per_particle_step"] for r in runs) if runs else None
+
     for tags in ([str(k) for k in range(1, SIZES_REPEATS + 1)], ["former"]):
-        uniform = None
+        uniform, water = median_us("uniform_group", tags), median_us("water_only", tags)
         for label, cloud in sizes:
             runs = sizes_runs(cloud, tags)
             if not runs:
-                print(f"| {label} | | | | failed | | | | | |")
+                if cloud != "water_only" or tags != ["former"]:
+                    print(f"| {label} | | | | failed | | | | | | |")
                 continue
             us = statistics.median(r["timing"]["us_per_particle_step"] for r in runs)
-            uniform = us if cloud == "uniform_group" else uniform
             ratio = f"{us / uniform:.2f}x" if uniform else "-"
+            ratio += f" | {us / water:.2f}x" if water else " | -"
             split = [statistics.median(per_particle_step(r, r["timing"][k]) for r in runs)
                      for k in ("neighbours", "solve")]
             other = us - sum(split)
