@@ -1,6 +1,8 @@
 // Block-parallel modified DIC: see block_incomplete_cholesky.hpp for the formulas.
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
@@ -9,11 +11,18 @@
 namespace mpslab {
 
 void BlockIncompleteCholesky::factorise(const SparseMatrix& A, int blocks, double omega) {
+  RowPartition partition;
+  partition_by_level_sets(A, blocks, partition);
+  factorise(A, partition, omega);
+}
+
+void BlockIncompleteCholesky::factorise(const SparseMatrix& A, const RowPartition& partition,
+                                        double omega) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* column = A.innerIndexPtr();
   const double* value = A.valuePtr();
-  partition_by_level_sets(A, blocks, partition_);
+  partition_ = partition;
   const int* rows = partition_.rows.data();
   const int nb = partition_.parts();
   position_.resize(static_cast<std::size_t>(n));
@@ -120,27 +129,37 @@ double BlockIncompleteCholesky::dot(int lo, int hi, const double* r, const doubl
 }
 
 double BlockIncompleteCholesky::apply(const double* r, double* z) const {
-  // The interiors in parallel, the separator (last, coupled to all of them) on one thread.
+  double sum = 0.0;
+#pragma omp parallel num_threads(blocks())
+  {
+    const double rz = apply_in_team(r, z);
+    if (omp_get_thread_num() == 0)
+      sum = rz;
+  }
+  return sum;
+}
+
+double BlockIncompleteCholesky::apply_in_team(const double* r, double* z) const {
+  // The interiors in parallel (block b on thread b of a team of blocks() threads), the separator
+  // (last, coupled to all of them) on thread 0.
   const int nb = blocks();
+  const int t = omp_get_thread_num(), team = omp_get_num_threads();
   const auto& start = partition_.part_start;
   const int n = static_cast<int>(partition_.rows.size());
-#pragma omp parallel num_threads(nb)
-  {
-#pragma omp for schedule(static, 1)
-    for (int b = 0; b < nb; ++b)
-      forward(start[b], start[b + 1], r, z);
-#pragma omp single
-    {
-      forward(start[nb], n, r, z);
-      backward(start[nb], n, z);
-      partial_[nb] = dot(start[nb], n, r, z);
-    }
-#pragma omp for schedule(static, 1)
-    for (int b = 0; b < nb; ++b) {
-      backward(start[b], start[b + 1], z);
-      partial_[b] = dot(start[b], start[b + 1], r, z);
-    }
+  for (int b = t; b < nb; b += team)
+    forward(start[b], start[b + 1], r, z);
+#pragma omp barrier
+  if (t == 0) {
+    forward(start[nb], n, r, z);
+    backward(start[nb], n, z);
+    partial_[nb] = dot(start[nb], n, r, z);
   }
+#pragma omp barrier
+  for (int b = t; b < nb; b += team) {
+    backward(start[b], start[b + 1], z);
+    partial_[b] = dot(start[b], start[b + 1], r, z);
+  }
+#pragma omp barrier
   double sum = 0.0;
   for (double part : partial_)
     sum += part;

@@ -27,13 +27,18 @@ namespace mpslab {
 
 class BlockIncompleteCholesky {
 public:
-  // Factorises A (CSR with sorted columns and a stored diagonal in every row). Throws
+  // Factorises A (CSR, columns in any order, a stored diagonal in every row). Throws
   // std::runtime_error on a non-positive diagonal; a pivot driven to (near) zero by the
   // modification falls back to a_ii.
   void factorise(const SparseMatrix& A, int blocks, double omega);
+  // The same on a given partition of the rows (level_set_partition.hpp).
+  void factorise(const SparseMatrix& A, const RowPartition& partition, double omega);
 
   // z = M^{-1} r, block by block in parallel; returns r . z (summed in block order).
   double apply(const double* r, double* z) const;
+  // The same, called by every thread of an enclosing OpenMP team of blocks() threads (thread b
+  // sweeps block b, thread 0 the separator; three barriers); every thread gets r . z.
+  double apply_in_team(const double* r, double* z) const;
 
   int blocks() const { return partition_.parts(); }
   const RowPartition& partition() const { return partition_; }

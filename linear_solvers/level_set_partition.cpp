@@ -8,25 +8,27 @@ namespace mpslab {
 namespace {
 
 // Breadth-first search from `start` over the rows not yet marked with `stamp`; appends the rows
-// reached to `order` level by level and returns the last one.
+// reached to `order` (sized n, `size` rows used) level by level and returns the last one. The scan
+// is branch-free: every column is written at the tail and the tail moves only for a new row.
 int breadth_first(const SparseMatrix& A, int start, int stamp, std::vector<int>& mark,
-                  std::vector<int>& order) {
+                  std::vector<int>& order, int& size) {
   const int* outer = A.outerIndexPtr();
   const int* column = A.innerIndexPtr();
-  std::size_t head = order.size();
-  order.push_back(start);
+  int* list = order.data();
+  int head = size, tail = size;
+  list[tail++] = start;
   mark[start] = stamp;
-  while (head < order.size()) {
-    const int i = order[head++];
+  while (head < tail) {
+    const int i = list[head++];
     for (int p = outer[i]; p < outer[i + 1]; ++p) {
       const int k = column[p];
-      if (mark[k] != stamp) {
-        mark[k] = stamp;
-        order.push_back(k);
-      }
+      list[tail] = k;
+      tail += mark[k] != stamp;
+      mark[k] = stamp;
     }
   }
-  return order.back();
+  size = tail;
+  return list[tail - 1];
 }
 
 } // namespace
@@ -42,18 +44,17 @@ void partition_by_level_sets(const SparseMatrix& A, int parts, RowPartition& par
     return;
   }
   // Level-set order, component by component; a probing search finds a pseudo-peripheral start.
-  std::vector<int> mark(static_cast<std::size_t>(n), 0), order, probe;
-  order.reserve(static_cast<std::size_t>(n));
-  probe.reserve(static_cast<std::size_t>(n));
+  // (+1: the branch-free scan writes one column past the last row reached.)
+  std::vector<int> mark(static_cast<std::size_t>(n), 0), order(static_cast<std::size_t>(n) + 1),
+      probe(static_cast<std::size_t>(n) + 1);
   constexpr int placed = -1;
-  int stamp = 0;
+  int stamp = 0, placed_count = 0;
   for (int first = 0; first < n; ++first) {
     if (mark[first] == placed)
       continue;
-    int start = first;
-    probe.clear(); // one probing search: its last row starts the real one
-    start = breadth_first(A, start, ++stamp, mark, probe);
-    breadth_first(A, start, placed, mark, order);
+    int probed = 0; // one probing search: its last row starts the real one
+    const int start = breadth_first(A, first, ++stamp, mark, probe, probed);
+    breadth_first(A, start, placed, mark, order, placed_count);
   }
   // Cut the level-set order into ranges; a row next to a row of an earlier part is a separator
   // row (part `parts`). The cuts are made twice: equal ranges first, then ranges that leave equal
@@ -88,6 +89,49 @@ void partition_by_level_sets(const SparseMatrix& A, int parts, RowPartition& par
   std::vector<int> fill(partition.part_start);
   for (int i = 0; i < n; ++i)
     partition.rows[fill[mark[i]]++] = i;
+}
+
+void permute_symmetrically(const SparseMatrix& A, const std::vector<int>& rows, SparseMatrix& B) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* column = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  std::vector<int> position(static_cast<std::size_t>(n));
+  B.resize(n, n);
+  B.resizeNonZeros(static_cast<Eigen::Index>(outer[n] - outer[0]));
+  int* start = B.outerIndexPtr();
+  int* inner = B.innerIndexPtr();
+  double* entry = B.valuePtr();
+  start[0] = 0;
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (int at = 0; at < n; ++at) {
+      position[rows[at]] = at;
+      start[at + 1] = outer[rows[at] + 1] - outer[rows[at]];
+    }
+#pragma omp single
+    for (int at = 0; at < n; ++at)
+      start[at + 1] += start[at];
+#pragma omp for schedule(static)
+    for (int at = 0; at < n; ++at) {
+      const int i = rows[at];
+      int q = start[at];
+      for (int p = outer[i]; p < outer[i + 1]; ++p, ++q) {
+        inner[q] = position[column[p]];
+        entry[q] = value[p];
+      }
+    }
+  }
+}
+
+RowPartition contiguous(const RowPartition& partition) {
+  RowPartition result;
+  result.part_start = partition.part_start;
+  result.rows.resize(partition.rows.size());
+  for (std::size_t at = 0; at < result.rows.size(); ++at)
+    result.rows[at] = static_cast<int>(at);
+  return result;
 }
 
 } // namespace mpslab

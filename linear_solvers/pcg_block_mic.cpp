@@ -8,8 +8,11 @@
 // until ||r|| <= tolerance ||b||; then the true residual ||b - Ax|| / ||b|| is checked and the
 // method restarts from the current iterate if it misses (solver_support.hpp). The set-up is
 // O(nnz) (the partition too), cheap enough to redo every step; x on entry is the warm start.
-// Every kernel is OpenMP-parallel over fixed row ranges and every dot product is summed in a fixed
-// order, so the result depends on the thread count only.
+// On more than one thread the system is solved in the partition's sweep order (B = P A P^T, P b,
+// P x: permute_symmetrically), so every thread's interior is one contiguous block of each vector
+// and of the matrix, and the iteration runs in one parallel region (team_cg.hpp). Every dot product
+// is summed in a fixed order, so the result depends on the thread count only; one thread solves A
+// itself, in its own order.
 //
 // pcg_symmetrised_mic: the same CG for a general matrix that a row scaling makes symmetric (the
 // EMPS PPE, row_symmetrisation.hpp): it runs on S = diag(e) A, S x = diag(e) b (same x), with the
@@ -21,6 +24,7 @@
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 #include "linear_solvers/row_symmetrisation.hpp"
 #include "linear_solvers/solver_support.hpp"
+#include "linear_solvers/team_cg.hpp"
 
 #include <omp.h>
 
@@ -90,7 +94,28 @@ public:
       A_ = &own_;
     }
     threads_ = omp_get_max_threads();
-    preconditioner_.factorise(*A_, threads_, relaxation);
+    RowPartition partition;
+    partition_by_level_sets(*A_, threads_, partition);
+    order_.clear();
+    scale_.clear();
+    if (!inverse_scale_.empty())
+      scale_ = symmetrisation_.scale();
+    if (partition.parts() > 1) { // solve in the sweep order: B = P A P^T
+      permute_symmetrically(*A_, partition.rows, permuted_);
+      if (A_ == &own_)
+        own_ = SparseMatrix(); // not needed past the permutation
+      A_ = &permuted_;
+      order_ = partition.rows;
+      if (!inverse_scale_.empty()) {
+        const std::vector<double> e = scale_, inverse = inverse_scale_;
+        for (std::size_t at = 0; at < order_.size(); ++at) {
+          scale_[at] = e[static_cast<std::size_t>(order_[at])];
+          inverse_scale_[at] = inverse[static_cast<std::size_t>(order_[at])];
+        }
+      }
+      partition = contiguous(partition);
+    }
+    preconditioner_.factorise(*A_, partition, relaxation);
     computed_ = true;
   }
 
@@ -100,6 +125,41 @@ public:
     if (detail::solve_zero_rhs(b, x, result))
       return result;
     detail::prepare_guess(b, x);
+    if (order_.empty())
+      return solve_in_order(b, x, result);
+    permuted_b_.resize(b.size());
+    permuted_x_.resize(x.size());
+    for (std::size_t at = 0; at < order_.size(); ++at) {
+      permuted_b_[static_cast<Eigen::Index>(at)] = b[order_[at]];
+      permuted_x_[static_cast<Eigen::Index>(at)] = x[order_[at]];
+    }
+    solve_in_order(permuted_b_, permuted_x_, result);
+    for (std::size_t at = 0; at < order_.size(); ++at)
+      x[order_[at]] = permuted_x_[static_cast<Eigen::Index>(at)];
+    return result;
+  }
+
+  std::string name() const override {
+    return symmetrise_ ? "pcg_symmetrised_mic" : "pcg_block_mic";
+  }
+
+  std::string describe() const override {
+    const std::string on = inverse_scale_.empty()
+                               ? ""
+                               : " on the row-scaled symmetric diag(e) A (max mismatch " +
+                                     detail::format_double(symmetrisation_.mismatch()) + ")";
+    return "mpslab conjugate gradients" + on +
+           ", block-parallel modified diagonal incomplete Cholesky (DIC) "
+           "(omega " +
+           detail::format_double(relaxation) + ", " + std::to_string(threads_) +
+           (threads_ == 1 ? " block" : " level-set blocks and a separator, solved in their order") +
+           "), stop at true ||b-Ax||/||b|| <= " + detail::format_double(settings_.tolerance) +
+           ", max " + std::to_string(settings_.max_iterations) + " iterations";
+  }
+
+private:
+  // The solve in the order of A_ (b and x permuted by the caller when A_ is P A P^T).
+  SolveResult solve_in_order(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveResult& result) {
     const int n = static_cast<int>(b.size());
     r_.resize(n);
     z_.resize(n);
@@ -126,33 +186,13 @@ public:
     return result;
   }
 
-  std::string name() const override {
-    return symmetrise_ ? "pcg_symmetrised_mic" : "pcg_block_mic";
-  }
-
-  std::string describe() const override {
-    const std::string on = inverse_scale_.empty()
-                               ? ""
-                               : " on the row-scaled symmetric diag(e) A (max mismatch " +
-                                     detail::format_double(symmetrisation_.mismatch()) + ")";
-    return "mpslab conjugate gradients" + on +
-           ", block-parallel modified diagonal incomplete Cholesky (DIC) "
-           "(omega " +
-           detail::format_double(relaxation) + ", " + std::to_string(threads_) +
-           (threads_ == 1 ? " block" : " level-set blocks and a separator") +
-           "), stop at true ||b-Ax||/||b|| <= " + detail::format_double(settings_.tolerance) +
-           ", max " + std::to_string(settings_.max_iterations) + " iterations";
-  }
-
-private:
   // diag(e) b when A was scaled, else b itself.
   const Eigen::VectorXd& scaled_rhs(const Eigen::VectorXd& b) {
     if (inverse_scale_.empty())
       return b;
-    const auto& e = symmetrisation_.scale();
     rhs_.resize(b.size());
     for (Eigen::Index i = 0; i < b.size(); ++i)
-      rhs_[i] = e[static_cast<std::size_t>(i)] * b[i];
+      rhs_[i] = scale_[static_cast<std::size_t>(i)] * b[i];
     return rhs_;
   }
 
@@ -183,42 +223,22 @@ private:
 
   // CG from the current x and r = b - A x; returns the number of iterations.
   int iterate(Eigen::VectorXd& x, double b_norm, int budget) {
-    const int n = static_cast<int>(x.size());
-    const double target = settings_.tolerance * b_norm;
-    double rz = preconditioner_.apply(r_.data(), z_.data());
-    p_ = z_;
-    for (int k = 1; k <= budget; ++k) {
-      const double pq = ordered_sum(n, threads_, partial_, [&](int i) {
-        q_[i] = row_times(i, p_.data());
-        return p_[i] * q_[i];
-      });
-      if (!(pq > 0.0))
-        return k; // breakdown: let the true-residual check decide
-      const double alpha = rz / pq;
-      const double rr = ordered_sum(n, threads_, partial_, [&](int i) {
-        x[i] += alpha * p_[i];
-        r_[i] -= alpha * q_[i];
-        const double oi = original(i, r_[i]);
-        return oi * oi;
-      });
-      if (std::sqrt(rr) <= target || !std::isfinite(rr))
-        return k;
-      const double rz_new = preconditioner_.apply(r_.data(), z_.data());
-      const double beta = rz_new / rz;
-      rz = rz_new;
-#pragma omp parallel for schedule(static) num_threads(threads_)
-      for (int i = 0; i < n; ++i)
-        p_[i] = z_[i] + beta * p_[i];
-    }
-    return budget;
+    const double* inverse = inverse_scale_.empty() ? nullptr : inverse_scale_.data();
+    return team_cg(*A_, preconditioner_, inverse,
+                   {x.data(), r_.data(), z_.data(), p_.data(), q_.data()},
+                   settings_.tolerance * b_norm, budget);
   }
 
   LinearSolverSettings settings_;
   bool symmetrise_;
-  const SparseMatrix* A_ = nullptr; // the caller's matrix, or own_
+  const SparseMatrix* A_ = nullptr; // the caller's matrix, own_, or permuted_
   SparseMatrix own_;                // a copy, or diag(e) A
+  SparseMatrix permuted_;           // P A P^T (more than one thread)
+  std::vector<int> order_;          // row at of permuted_ is row order_[at] of A; empty: A itself
+  std::vector<double> scale_;       // e_i in the order of A_, empty when A is solved as given
+  Eigen::VectorXd permuted_b_, permuted_x_;
   RowSymmetrisation symmetrisation_;
-  std::vector<double> inverse_scale_; // 1 / e_i, empty when A is solved as given
+  std::vector<double> inverse_scale_; // 1 / e_i in the order of A_, empty when A is solved as given
   Eigen::VectorXd rhs_;
   BlockIncompleteCholesky preconditioner_;
   int threads_ = 1;

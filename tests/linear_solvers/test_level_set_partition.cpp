@@ -1,11 +1,14 @@
 // The level-set partition with a separator (level_set_partition.hpp) and the block-parallel DIC
 // built on it (block_incomplete_cholesky.hpp): every row once, no coupling between two interiors,
-// and the parallel preconditioner equal to the serial one of the permuted matrix.
+// and the parallel preconditioner equal to the serial one of the permuted matrix; the permuted
+// matrix the CG solves on several threads, and that solve on 1 to 3 threads (team_cg.hpp).
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 #include "linear_solvers/level_set_partition.hpp"
 #include "tests/linear_solvers/ppe_test_matrices.hpp"
 
+#include <Eigen/SparseLU>
 #include <catch2/catch.hpp>
+#include <omp.h>
 
 #include <algorithm>
 
@@ -86,4 +89,60 @@ TEST_CASE("block DIC on 2 and 3 blocks is the serial DIC of the permuted matrix"
   CHECK(rz == Approx(rz_serial).epsilon(1e-12));
   for (int at = 0; at < n; ++at)
     CHECK(z[rows[at]] == Approx(z_permuted[at]).epsilon(1e-12).margin(1e-14));
+}
+
+TEST_CASE("permute_symmetrically: B = P A P^T, each row in the entry order of A",
+          "[linear_solvers]") {
+  const auto system = make_ppe_test_matrix(PpeKind::emps, 30, 24, 2);
+  const SparseMatrix& A = system.A;
+  const int n = static_cast<int>(A.rows());
+  RowPartition partition;
+  partition_by_level_sets(A, 3, partition);
+  SparseMatrix B;
+  permute_symmetrically(A, partition.rows, B);
+  REQUIRE(B.nonZeros() == A.nonZeros());
+  std::vector<int> position(static_cast<std::size_t>(n));
+  for (int at = 0; at < n; ++at)
+    position[partition.rows[at]] = at;
+  for (int i = 0; i < n; ++i) {
+    int q = B.outerIndexPtr()[position[i]];
+    REQUIRE(B.outerIndexPtr()[position[i] + 1] - q ==
+            A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i]);
+    for (SparseMatrix::InnerIterator it(A, i); it; ++it, ++q) {
+      CHECK(B.innerIndexPtr()[q] == position[it.col()]);
+      CHECK(B.valuePtr()[q] == it.value());
+    }
+  }
+}
+
+TEST_CASE("pcg_block_mic and pcg_symmetrised_mic on 1 to 3 threads solve in the sweep order",
+          "[linear_solvers]") {
+  const auto kind = GENERATE(PpeKind::classic, PpeKind::emps);
+  const auto system = make_ppe_test_matrix(kind, 40, 30, 5, 0.0);
+  const Eigen::VectorXd b = random_vector(static_cast<int>(system.A.rows()), 11);
+  Eigen::SparseLU<SparseMatrix> lu(system.A);
+  const Eigen::VectorXd exact = lu.solve(b);
+  const int saved = omp_get_max_threads();
+  std::vector<int> iterations;
+  for (int threads = 1; threads <= 3; ++threads) {
+    omp_set_num_threads(threads);
+    LinearSolverSettings settings;
+    settings.name = kind == PpeKind::classic ? "pcg_block_mic" : "pcg_symmetrised_mic";
+    settings.tolerance = 1e-10;
+    auto solver = make_linear_solver(settings);
+    solver->compute(system.A, system.symmetry);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
+    const SolveResult result = solver->solve(b, x);
+    INFO(settings.name << " on " << threads << " threads");
+    CHECK(result.converged);
+    CHECK((system.A * x - b).norm() <= 1e-10 * b.norm() * (1.0 + 1e-6));
+    CHECK((x - exact).norm() <= 1e-6 * exact.norm());
+    iterations.push_back(result.iterations);
+    // a warm start from the solution needs no iteration (x is permuted in and out)
+    const SolveResult again = solver->solve(b, x);
+    CHECK(again.iterations == 0);
+  }
+  omp_set_num_threads(saved);
+  // The separator costs iterations on this 5-point mask (about 1.6x on 2 threads), not a blow-up.
+  CHECK(iterations[1] <= 2 * iterations[0]);
 }

@@ -115,7 +115,10 @@ TEST_CASE("pcg_symmetrised_mic solves an EMPS-like system as BiCGSTAB-ILUT does"
   const SolveResult result = solver->solve(b, x);
   CHECK(result.converged);
   CHECK(relative_residual(system.A, b, x) <= 1e-10);
-  CHECK(result.relative_residual == Approx(relative_residual(system.A, b, x)).epsilon(1e-6));
+  // The solver measures the residual of diag(e) A x = diag(e) b and divides by e: at 1e-10 of
+  // ||b|| the cancellation leaves about 1e-6 relative between the two (6e-7 on 1 thread, 2e-6 on
+  // 2 threads, where the sums run in the sweep order).
+  CHECK(result.relative_residual == Approx(relative_residual(system.A, b, x)).epsilon(1e-5));
   CHECK((x - reference).norm() / reference.norm() <= 1e-7);
   // CG on the symmetric form needs far fewer iterations than the unknowns.
   CHECK(result.iterations < system.A.rows() / 10);

@@ -1,0 +1,97 @@
+// CG in one parallel region: see team_cg.hpp.
+#include "linear_solvers/team_cg.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <vector>
+
+namespace mpslab {
+namespace {
+
+struct alignas(64) Partial { // one cache line per thread
+  double value = 0.0;
+};
+
+double total(const std::vector<Partial>& partial) {
+  double sum = 0.0;
+  for (const Partial& part : partial)
+    sum += part.value;
+  return sum;
+}
+
+} // namespace
+
+int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const double* inverse_scale,
+            const CgVectors& v, double target, int budget) {
+  const int blocks = M.blocks();
+  const auto& start = M.partition().part_start;
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* column = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  std::vector<Partial> pq_part(static_cast<std::size_t>(blocks)),
+      rr_part(static_cast<std::size_t>(blocks));
+  int done = budget;
+#pragma omp parallel num_threads(blocks)
+  {
+    // This thread's rows: its block's interior, then its slice of the separator.
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    const int separator = start[blocks];
+    const int lo = start[t * blocks / team], hi = start[(t + 1) * blocks / team];
+    const int s_lo = separator + static_cast<int>(static_cast<long>(n - separator) * t / team);
+    const int s_hi =
+        separator + static_cast<int>(static_cast<long>(n - separator) * (t + 1) / team);
+    auto for_mine = [&](auto&& f) {
+      for (int i = lo; i < hi; ++i)
+        f(i);
+      for (int i = s_lo; i < s_hi; ++i)
+        f(i);
+    };
+    double rz = M.apply_in_team(v.r, v.z);
+    for_mine([&](int i) { v.p[i] = v.z[i]; });
+#pragma omp barrier
+    for (int k = 1; k <= budget; ++k) {
+      double s = 0.0;
+      for_mine([&](int i) {
+        double qi = 0.0;
+        for (int e = outer[i]; e < outer[i + 1]; ++e)
+          qi += value[e] * v.p[column[e]];
+        v.q[i] = qi;
+        s += v.p[i] * qi;
+      });
+      pq_part[t].value = s;
+#pragma omp barrier
+      const double pq = total(pq_part);
+      if (!(pq > 0.0)) { // breakdown: let the caller's true-residual check decide
+        if (t == 0)
+          done = k;
+        break;
+      }
+      const double alpha = rz / pq;
+      s = 0.0;
+      for_mine([&](int i) {
+        v.x[i] += alpha * v.p[i];
+        v.r[i] -= alpha * v.q[i];
+        const double oi = inverse_scale ? v.r[i] * inverse_scale[i] : v.r[i];
+        s += oi * oi;
+      });
+      rr_part[t].value = s;
+#pragma omp barrier
+      const double rr = total(rr_part);
+      if (std::sqrt(rr) <= target || !std::isfinite(rr)) {
+        if (t == 0)
+          done = k;
+        break;
+      }
+      const double rz_new = M.apply_in_team(v.r, v.z);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+      for_mine([&](int i) { v.p[i] = v.z[i] + beta * v.p[i]; });
+#pragma omp barrier
+    }
+  }
+  return done;
+}
+
+} // namespace mpslab

@@ -1,0 +1,36 @@
+// The iteration of mpslab's preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003,
+// alg. 9.1) in one OpenMP parallel region per call, for pcg_block_mic (pcg_block_mic.cpp):
+//
+//   z = M^{-1} r,  p = z;  repeat  q = A p,  alpha = (r.z) / (p.q),  x += alpha p,  r -= alpha q,
+//   stop if ||r||_s <= target,  z = M^{-1} r,  beta = (r.z)_new / (r.z),  p = z + beta p
+//
+// with M the block DIC of block_incomplete_cholesky.hpp and ||r||_s = sqrt(sum_i (s_i r_i)^2) (s_i
+// = 1, or 1 / e_i for a row-scaled system). Thread b of a team of M.blocks() threads owns the rows
+// of block b's interior plus an equal slice of the separator, for every vector update and row of
+// q = A p; A and every vector are expected in the partition's sweep order (interiors as contiguous
+// row ranges, permute_symmetrically), so each thread streams its own block of memory. Dot products
+// are summed per thread in row order and the partial sums added in thread order (every thread
+// adds them itself, so all take the same branch): the result depends on the thread count only,
+// and on one thread the arithmetic is that of a serial loop. Six barriers an iteration, no
+// atomics.
+#pragma once
+
+#include "linear_solvers/block_incomplete_cholesky.hpp"
+#include "linear_solvers/linear_solver.hpp"
+
+namespace mpslab {
+
+struct CgVectors {
+  double* x; // the iterate (in and out)
+  double* r; // b - A x on entry, the recursive residual on return
+  double* z;
+  double* p;
+  double* q;
+};
+
+// Runs at most `budget` iterations from x (r = b - A x given); inverse_scale may be null (s = 1).
+// Returns the number of iterations done (a breakdown p.q <= 0 ends the run too).
+int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const double* inverse_scale,
+            const CgVectors& v, double target, int budget);
+
+} // namespace mpslab
