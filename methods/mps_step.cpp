@@ -60,8 +60,9 @@ bool MpsStep::update_neighbours(const ParticleCloud<2>& cloud) {
   bool search = list_origin_.size() != n || list_.size() != n;
   if (!search) {
     const double limit = 0.25 * ops.neighbours.skin * ops.neighbours.skin;
-    for (std::size_t i = 0; i < n && !search; ++i)
-      search = (cloud.position[i] - list_origin_[i]).squaredNorm() > limit;
+    search = first_particle(n, [&](std::size_t i) {
+               return (cloud.position[i] - list_origin_[i]).squaredNorm() > limit;
+             }) < n;
   }
   if (search) {
     build_neighbour_list<2>(ops.radius, ops.weight, cloud, ops.neighbours, list_);
@@ -94,7 +95,7 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
     n_start_.assign(n, 0.0);
     mpslab::number_density<2>(list_, n_start_);
     own_reference_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       own_reference_[i] = cloud.kind[i] == ParticleKind::soil;
       if (cloud.kind[i] == ParticleKind::wall)
         for (const auto& pair : list_.of(i))
@@ -102,7 +103,7 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
             own_reference_[i] = 1;
             break;
           }
-    }
+    });
   }
   explicit_phase(cloud, dt);
   {
@@ -118,13 +119,15 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
   correction_phase(cloud, dt);
   // Soil: keep the hydrodynamic acceleration, hand position and velocity back to the soil
   // integrator.
-  a_hydro_.assign(n, Vec<2>::Zero());
-  for (std::size_t i = 0; i < n; ++i)
+  a_hydro_.resize(n);
+  for_each_particle(n, [&](std::size_t i) {
+    a_hydro_[i].setZero();
     if (cloud.kind[i] == ParticleKind::soil) {
       a_hydro_[i] = (cloud.velocity[i] - u_start_[i]) / dt + a_explicit_[i];
       cloud.velocity[i] = u_start_[i];
       cloud.position[i] = r_start_[i];
     }
+  });
   check_finite(cloud, step, time);
   report.escaped = remove_escaped(cloud, step, time);
   return report;

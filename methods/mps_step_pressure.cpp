@@ -22,8 +22,8 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
     surface_.assign(n, 0);
     std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
                ops.free_surface);
-    for (std::size_t i = 0; i < n; ++i)
-      report.surface += surface_[i] && cloud.kind[i] != ParticleKind::dummy;
+    report.surface += count_particles(
+        n, [&](std::size_t i) { return surface_[i] && cloud.kind[i] != ParticleKind::dummy; });
     const bool uses_div =
         std::visit([](const auto& c) { return c.uses_divergence; }, settings_.constraint);
     div_.assign(n, 0.0);
@@ -37,14 +37,15 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
     // Warm start: the previous pressure of each particle that is an unknown again.
     face_.assign(n, 0);
     if (solid_face_)
-      for (std::size_t i = 0; i < n; ++i)
-        face_[i] = surface_[i] && cloud.kind[i] == ParticleKind::soil;
+      for_each_particle(
+          n, [&](std::size_t i) { face_[i] = surface_[i] && cloud.kind[i] == ParticleKind::soil; });
     number_ppe_unknowns(cloud, list_, surface_, face_, system_);
     const std::size_t m = system_.particle_of.size();
     system_.x.setZero(static_cast<Eigen::Index>(m));
     if (settings_.warm_start)
-      for (std::size_t row = 0; row < m; ++row)
-        system_.x[row] = cloud.pressure[system_.particle_of[row]];
+      for_each_particle(m, [&](std::size_t row) {
+        system_.x[static_cast<Eigen::Index>(row)] = cloud.pressure[system_.particle_of[row]];
+      });
     system_.symmetry = symmetry_;
     std::visit(
         [&](const auto& constraint, const auto& density) {
@@ -77,13 +78,13 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
         step, time, report.solve.iterations, report.solve.relative_residual, report.unknowns,
         solver_->name()));
   const bool clamp = std::visit([](const auto& p) { return p.clamp; }, settings_.negative_pressure);
-  for (std::size_t i = 0; i < n; ++i) {
+  for_each_particle(n, [&](std::size_t i) {
     const int row = system_.row_of[i];
     double p = row >= 0 ? system_.x[row] : 0.0;
     if (clamp && p < 0.0)
       p = 0.0;
     cloud.pressure[i] = p;
-  }
+  });
 }
 
 void MpsStep::correction_phase(ParticleCloud<2>& cloud, double dt) {

@@ -1,3 +1,5 @@
+// The unknowns of the PPE (ppe_system.hpp): the test of each particle is a parallel loop over its
+// pairs, the numbering in particle order a serial pass over the flags.
 #include "methods/ppe_system.hpp"
 
 namespace mpslab {
@@ -7,21 +9,21 @@ void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& 
                          PpeSystem& system) {
   const std::size_t n = cloud.size();
   system.row_of.assign(n, -1);
-  system.particle_of.clear();
-  for (std::size_t i = 0; i < n; ++i) {
+  for_each_particle(n, [&](std::size_t i) {
     if (cloud.kind[i] == ParticleKind::dummy || surface[i])
-      continue;
-    bool connected = false;
+      return;
     for (const auto& pair : list.of(i))
       if (ppe_pair_counted(cloud, face, i, pair)) {
-        connected = true;
-        break;
+        system.row_of[i] = 0; // an unknown; numbered below
+        return;
       }
-    if (!connected)
-      continue;
-    system.row_of[i] = static_cast<int>(system.particle_of.size());
-    system.particle_of.push_back(static_cast<int>(i));
-  }
+  });
+  system.particle_of.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (system.row_of[i] == 0) {
+      system.row_of[i] = static_cast<int>(system.particle_of.size());
+      system.particle_of.push_back(static_cast<int>(i));
+    }
 }
 
 } // namespace mpslab

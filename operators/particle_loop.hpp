@@ -17,4 +17,27 @@ void for_each_particle(std::size_t n, F&& f) {
     f(static_cast<std::size_t>(i));
 }
 
+// The number of i in 0 .. n-1 with pred(i).
+template <class Pred>
+std::size_t count_particles(std::size_t n, Pred&& pred) {
+  const auto count = static_cast<std::int64_t>(n);
+  std::int64_t total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total)
+  for (std::int64_t i = 0; i < count; ++i)
+    total += pred(static_cast<std::size_t>(i)) ? 1 : 0;
+  return static_cast<std::size_t>(total);
+}
+
+// The smallest i in 0 .. n-1 with pred(i), or n if there is none.
+template <class Pred>
+std::size_t first_particle(std::size_t n, Pred&& pred) {
+  const auto count = static_cast<std::int64_t>(n);
+  std::int64_t first = count;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (std::int64_t i = 0; i < count; ++i)
+    if (i < first && pred(static_cast<std::size_t>(i)))
+      first = i;
+  return static_cast<std::size_t>(first);
+}
+
 } // namespace mpslab
