@@ -30,6 +30,12 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
   const int* outer = A.outerIndexPtr();
   const int* column = A.innerIndexPtr();
   const double* value = A.valuePtr();
+  // Local pointers: the vectors do not alias one another (nor the matrix).
+  double* __restrict x = v.x;
+  double* __restrict r = v.r;
+  double* __restrict z = v.z;
+  double* __restrict p = v.p;
+  double* __restrict q = v.q;
   std::vector<Partial> pq_part(static_cast<std::size_t>(blocks)),
       rr_part(static_cast<std::size_t>(blocks));
   int done = budget;
@@ -48,17 +54,17 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
       for (int i = s_lo; i < s_hi; ++i)
         f(i);
     };
-    double rz = M.apply_in_team(v.r, v.z);
-    for_mine([&](int i) { v.p[i] = v.z[i]; });
+    double rz = M.apply_in_team(r, z);
+    for_mine([&](int i) { p[i] = z[i]; });
 #pragma omp barrier
     for (int k = 1; k <= budget; ++k) {
       double s = 0.0;
       for_mine([&](int i) {
         double qi = 0.0;
         for (int e = outer[i]; e < outer[i + 1]; ++e)
-          qi += value[e] * v.p[column[e]];
-        v.q[i] = qi;
-        s += v.p[i] * qi;
+          qi += value[e] * p[column[e]];
+        q[i] = qi;
+        s += p[i] * qi;
       });
       pq_part[t].value = s;
 #pragma omp barrier
@@ -71,9 +77,9 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
       const double alpha = rz / pq;
       s = 0.0;
       for_mine([&](int i) {
-        v.x[i] += alpha * v.p[i];
-        v.r[i] -= alpha * v.q[i];
-        const double oi = inverse_scale ? v.r[i] * inverse_scale[i] : v.r[i];
+        x[i] += alpha * p[i];
+        r[i] -= alpha * q[i];
+        const double oi = inverse_scale ? r[i] * inverse_scale[i] : r[i];
         s += oi * oi;
       });
       rr_part[t].value = s;
@@ -84,10 +90,10 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
           done = k;
         break;
       }
-      const double rz_new = M.apply_in_team(v.r, v.z);
+      const double rz_new = M.apply_in_team(r, z);
       const double beta = rz_new / rz;
       rz = rz_new;
-      for_mine([&](int i) { v.p[i] = v.z[i] + beta * v.p[i]; });
+      for_mine([&](int i) { p[i] = z[i] + beta * p[i]; });
 #pragma omp barrier
     }
   }
