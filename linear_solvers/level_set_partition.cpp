@@ -71,13 +71,17 @@ void partition_by_level_sets(const SparseMatrix& A, int parts, RowPartition& par
         part_of[order[at]] = b;
     count.assign(static_cast<std::size_t>(parts) + 1, 0);
     std::vector<std::int64_t> separator_of(static_cast<std::size_t>(parts), 0);
+    // The O(nnz) test in parallel over rows, the O(n) counts serially (exact, any thread count).
+#pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
       bool separator = false;
       for (int p = outer[i]; p < outer[i + 1] && !separator; ++p)
         separator = part_of[column[p]] < part_of[i];
       mark[i] = separator ? parts : part_of[i];
+    }
+    for (int i = 0; i < n; ++i) {
       ++count[mark[i]];
-      separator_of[part_of[i]] += separator;
+      separator_of[part_of[i]] += mark[i] == parts;
     }
     const std::int64_t interior = (n - count[parts]) / parts;
     for (int b = 0; b + 1 < parts; ++b)
