@@ -3,28 +3,35 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 namespace mpslab {
 namespace {
 
 // Breadth-first search from `start` over the rows not yet marked with `stamp`; appends the rows
-// reached to `order` (sized n, `size` rows used) level by level and returns the last one. The scan
-// is branch-free: every column is written at the tail and the tail moves only for a new row.
+// reached to `order` (sized n + 1, `size` rows used) level by level and returns the last one. It
+// stops once `limit` rows are listed (the rows listed are then the first ones of the whole search).
+// Rows marked `placed` (listed by an earlier search) are never entered, even along a one-sided
+// coupling of a pattern that is not symmetric. The scan is branch-free: every column is written at
+// the tail and the tail moves only for a new row.
+// Marks: 0 unseen, 1, 2, ... seen by that probing search, `placed` in the level-set order.
+constexpr int placed = std::numeric_limits<int>::max();
+
 int breadth_first(const SparseMatrix& A, int start, int stamp, std::vector<int>& mark,
-                  std::vector<int>& order, int& size) {
+                  std::vector<int>& order, int& size, int limit) {
   const int* outer = A.outerIndexPtr();
   const int* column = A.innerIndexPtr();
   int* list = order.data();
   int head = size, tail = size;
   list[tail++] = start;
   mark[start] = stamp;
-  while (head < tail) {
+  while (head < tail && tail < limit) {
     const int i = list[head++];
     for (int p = outer[i]; p < outer[i + 1]; ++p) {
       const int k = column[p];
       list[tail] = k;
-      tail += mark[k] != stamp;
-      mark[k] = stamp;
+      tail += mark[k] < stamp; // not yet seen by this search, and not placed
+      mark[k] = std::max(mark[k], stamp);
     }
   }
   size = tail;
@@ -47,15 +54,21 @@ void partition_by_level_sets(const SparseMatrix& A, int parts, RowPartition& par
   // (+1: the branch-free scan writes one column past the last row reached.)
   std::vector<int> mark(static_cast<std::size_t>(n), 0), order(static_cast<std::size_t>(n) + 1),
       probe(static_cast<std::size_t>(n) + 1);
-  constexpr int placed = -1;
+  // Two parts read only the first n / 2 rows of the order (part 0 has no separator rows, so both
+  // cuts below lie at or before n / 2): the search stops there and the rows it did not reach follow
+  // in index order (the same partition as from the whole search, for half its cost).
+  const int needed = parts == 2 ? n / 2 + 1 : n;
   int stamp = 0, placed_count = 0;
-  for (int first = 0; first < n; ++first) {
+  for (int first = 0; first < n && placed_count < needed; ++first) {
     if (mark[first] == placed)
       continue;
     int probed = 0; // one probing search: its last row starts the real one
-    const int start = breadth_first(A, first, ++stamp, mark, probe, probed);
-    breadth_first(A, start, placed, mark, order, placed_count);
+    const int start = breadth_first(A, first, ++stamp, mark, probe, probed, n + 1);
+    breadth_first(A, start, placed, mark, order, placed_count, needed);
   }
+  for (int i = 0; i < n; ++i)
+    if (mark[i] != placed)
+      order[placed_count++] = i;
   // Cut the level-set order into ranges; a row next to a row of an earlier part is a separator
   // row (part `parts`). The cuts are made twice: equal ranges first, then ranges that leave equal
   // interiors once each part's separator rows are taken out (the interiors are swept in parallel).

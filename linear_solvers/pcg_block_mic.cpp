@@ -35,26 +35,6 @@ namespace {
 
 constexpr double relaxation = 0.95;
 
-// sum over i of f(i), each thread summing one contiguous range, the ranges added in order.
-template <class F>
-double ordered_sum(int n, int threads, std::vector<double>& partial, F&& f) {
-  partial.assign(static_cast<std::size_t>(threads), 0.0);
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num(), count = omp_get_num_threads();
-    const int lo = static_cast<int>(static_cast<long>(n) * t / count);
-    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / count);
-    double s = 0.0;
-    for (int i = lo; i < hi; ++i)
-      s += f(i);
-    partial[t] = s;
-  }
-  double sum = 0.0;
-  for (double s : partial)
-    sum += s;
-  return sum;
-}
-
 class PcgBlockMic final : public LinearSolver {
 public:
   PcgBlockMic(const LinearSolverSettings& settings, bool symmetrise)

@@ -12,11 +12,16 @@
 // are summed per thread in row order and the partial sums added in thread order (every thread
 // adds them itself, so all take the same branch): the result depends on the thread count only,
 // and on one thread the arithmetic is that of a serial loop. Six barriers an iteration, no
-// atomics.
+// atomics. ordered_sum is the same fixed-order sum for the solver's one-off sums (||b||, the true
+// residual).
 #pragma once
 
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 #include "linear_solvers/linear_solver.hpp"
+
+#include <omp.h>
+
+#include <vector>
 
 namespace mpslab {
 
@@ -32,5 +37,25 @@ struct CgVectors {
 // Returns the number of iterations done (a breakdown p.q <= 0 ends the run too).
 int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const double* inverse_scale,
             const CgVectors& v, double target, int budget);
+
+// sum over i of f(i), each thread summing one contiguous range, the ranges added in order.
+template <class F>
+double ordered_sum(int n, int threads, std::vector<double>& partial, F&& f) {
+  partial.assign(static_cast<std::size_t>(threads), 0.0);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), count = omp_get_num_threads();
+    const int lo = static_cast<int>(static_cast<long>(n) * t / count);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / count);
+    double s = 0.0;
+    for (int i = lo; i < hi; ++i)
+      s += f(i);
+    partial[t] = s;
+  }
+  double sum = 0.0;
+  for (double s : partial)
+    sum += s;
+  return sum;
+}
 
 } // namespace mpslab

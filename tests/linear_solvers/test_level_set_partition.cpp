@@ -91,7 +91,7 @@ TEST_CASE("block DIC on 2 and 3 blocks is the serial DIC of the permuted matrix"
     CHECK(z[rows[at]] == Approx(z_permuted[at]).epsilon(1e-12).margin(1e-14));
 }
 
-TEST_CASE("permute_symmetrically: B = P A P^T, each row in the entry order of A",
+TEST_CASE("permute_symmetrically gives P A P^T with each row in the entry order of A",
           "[linear_solvers]") {
   const auto system = make_ppe_test_matrix(PpeKind::emps, 30, 24, 2);
   const SparseMatrix& A = system.A;
