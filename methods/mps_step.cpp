@@ -147,20 +147,22 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
   return report;
 }
 
+void MpsStep::detect_surface(const ParticleCloud<2>& cloud) {
+  const std::size_t n = cloud.size();
+  n_.assign(n, 0.0);
+  mpslab::number_density<2>(list_, n_);
+  surface_.assign(n, 0);
+  std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
+             settings_.operators.free_surface);
+}
+
 void MpsStep::shifting_phase(ParticleCloud<2>& cloud, StepReport& report) {
   std::visit(
       [&](const auto& shifting) {
         if constexpr (std::remove_cvref_t<decltype(shifting)>::active) {
           Stopwatch watch(times_.neighbours);
-          const std::size_t n = cloud.size();
-          n_.assign(n, 0.0);
-          mpslab::number_density<2>(list_, n_);
-          surface_.assign(n, 0);
-          std::visit(
-              [&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
-              settings_.operators.free_surface);
-          report.largest_shift =
-              shifting.apply(cloud, list_, ref_, surface_, settings_.operators.neighbours.l0);
+          detect_surface(cloud);
+          shifting.apply(cloud, list_, ref_, surface_, settings_.operators.neighbours.l0);
           report.neighbour_rebuilt = update_neighbours(cloud) || report.neighbour_rebuilt;
         }
       },

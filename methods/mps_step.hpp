@@ -67,7 +67,6 @@ struct StepReport {
   std::size_t unknowns = 0;
   std::size_t surface = 0;
   std::size_t collisions = 0;
-  double largest_shift = 0.0; // m, particle shifting (particle_shifting.hpp)
   std::size_t escaped = 0;
   bool neighbour_rebuilt = false; // the neighbour list was searched again in this step
 };
@@ -108,6 +107,8 @@ public:
   void remove_particles(const std::vector<char>& removed);
 
 private:
+  // n_ and surface_ at the current positions (number density, then the free-surface policy).
+  void detect_surface(const ParticleCloud<2>& cloud);
   // Particle shifting at r^n (particle_shifting.hpp); refreshes the list after a shift.
   void shifting_phase(ParticleCloud<2>& cloud, StepReport& report);
   void explicit_phase(ParticleCloud<2>& cloud, double dt);

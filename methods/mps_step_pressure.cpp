@@ -17,11 +17,7 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
   const auto& ops = settings_.operators;
   {
     Stopwatch watch(times_.assembly);
-    n_.assign(n, 0.0);
-    mpslab::number_density<2>(list_, n_);
-    surface_.assign(n, 0);
-    std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
-               ops.free_surface);
+    detect_surface(cloud);
     report.surface += count_particles(
         n, [&](std::size_t i) { return surface_[i] && cloud.kind[i] != ParticleKind::dummy; });
     const bool uses_div =

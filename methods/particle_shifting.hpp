@@ -22,7 +22,6 @@
 #include "operators/particle_loop.hpp"
 #include "operators/reference_values.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <span>
 #include <string_view>
@@ -44,59 +43,39 @@ struct FickianShifting {
   double coefficient = 0.01; // A
   double max_shift = 0.1;    // s_max, in the particle's diameter
 
-  // Concentration gradient of particle i (1/m).
-  template <int D>
-  static Vec<D> concentration_gradient(NeighbourRange<D> pairs, double n0) {
-    Vec<D> g = Vec<D>::Zero();
-    for (const auto& pair : pairs)
-      g += (pair.w_n / pair.r2) * pair.r;
-    return (static_cast<double>(D) / n0) * g;
-  }
-
-  // Inward surface normal, unnormalised: the concentration gradient at the wider Laplacian radius,
-  // where the missing half-space outweighs the local disorder that grad C at re_n measures (with
-  // the same gradient the tangential part of dr would be nothing).
-  template <int D>
-  static Vec<D> surface_normal(NeighbourRange<D> pairs) {
-    Vec<D> g = Vec<D>::Zero();
-    for (const auto& pair : pairs)
-      g += (pair.w_lap / pair.r2) * pair.r;
-    return g;
-  }
-
   // Shifts the fluid particles of cloud; surface[i] flags the free surface at these positions.
-  // Returns the largest shift (m).
-  double apply(ParticleCloud<2>& cloud, const NeighbourList<2>& list, const ReferenceValues& ref,
-               std::span<const char> surface, double l0) const {
+  // One pass over each particle's pairs gives grad C (weights at re_n), whether a surface
+  // particle is in range, and the inward surface normal, unnormalised: the concentration gradient
+  // at the wider Laplacian radius, where the missing half-space outweighs the local disorder that
+  // grad C at re_n measures (with grad C itself the tangential part of dr would be nothing).
+  void apply(ParticleCloud<2>& cloud, const NeighbourList<2>& list, const ReferenceValues& ref,
+             std::span<const char> surface, double l0) const {
     constexpr int D = 2;
     const std::size_t n = cloud.size();
     std::vector<Vec<D>> shift(n, Vec<D>::Zero());
     for_each_particle(n, [&](std::size_t i) {
       if (cloud.kind[i] != ParticleKind::fluid || !(ref.n0[i] > 0.0))
         return;
-      const Vec<D> grad = concentration_gradient<D>(list.of(i), ref.n0[i]);
-      Vec<D> dr = -coefficient * l0 * l0 * grad;
+      Vec<D> grad = Vec<D>::Zero(), normal = Vec<D>::Zero();
       bool near_surface = surface[i] != 0;
-      for (const auto& pair : list.of(i))
+      for (const auto& pair : list.of(i)) {
+        grad += (pair.w_n / pair.r2) * pair.r;
+        normal += (pair.w_lap / pair.r2) * pair.r;
         near_surface = near_surface || (surface[pair.j] && pair.w_n > 0.0);
-      if (near_surface) {
-        const Vec<D> normal = surface_normal<D>(list.of(i));
-        const double n2 = normal.squaredNorm();
-        if (n2 > 0.0)
-          dr -= (dr.dot(normal) / n2) * normal;
       }
+      grad *= static_cast<double>(D) / ref.n0[i];
+      Vec<D> dr = -coefficient * l0 * l0 * grad;
+      const double n2 = normal.squaredNorm();
+      if (near_surface && n2 > 0.0)
+        dr -= (dr.dot(normal) / n2) * normal;
       const double cap = max_shift * cloud.diameter[i];
       const double length = dr.norm();
       if (length > cap)
         dr *= cap / length;
       shift[i] = dr;
     });
-    double largest = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
       cloud.position[i] += shift[i];
-      largest = std::max(largest, shift[i].norm());
-    }
-    return largest;
   }
 };
 

@@ -86,25 +86,25 @@ TEST_CASE("corrected gradient: a linear field is exact on a jittered block, edge
   std::vector<double> p(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i)
     p[i] = 1.0e3 + slope.dot(cloud.position[i]);
+  const ClassicLists classic_lists(cloud, params);
+  const EmpsLists emps_lists(cloud, params);
   for (const bool emps : {false, true}) {
     const auto grad =
-        emps ? gradient_of(CorrectedGradient{}, cloud, EmpsLists(cloud, params).list,
-                           EmpsLists(cloud, params).ref, p)
-             : gradient_of(CorrectedGradient{}, cloud, ClassicLists(cloud, params).list,
-                           ClassicLists(cloud, params).ref, p);
+        emps ? gradient_of(CorrectedGradient{}, cloud, emps_lists.list, emps_lists.ref, p)
+             : gradient_of(CorrectedGradient{}, cloud, classic_lists.list, classic_lists.ref, p);
     double worst = 0.0;
     for (const auto& g : grad)
       worst = std::max(worst, (g - slope).norm() / slope.norm());
     INFO("emps lists " << emps);
     CHECK(worst < 1e-10);
-    // The classic gradient on the same arrangement is off by a fraction of the slope.
-    const auto classic = gradient_of(ClassicGradient{}, cloud, ClassicLists(cloud, params).list,
-                                     ClassicLists(cloud, params).ref, p);
-    double classic_worst = 0.0;
-    for (std::size_t i : interior<2>(cloud, 20, l0, 2 * 2.1))
-      classic_worst = std::max(classic_worst, (classic[i] - slope).norm() / slope.norm());
-    CHECK(classic_worst > 0.05);
   }
+  // The classic gradient on the same arrangement is off by a fraction of the slope.
+  const auto classic =
+      gradient_of(ClassicGradient{}, cloud, classic_lists.list, classic_lists.ref, p);
+  double classic_worst = 0.0;
+  for (std::size_t i : interior<2>(cloud, 20, l0, 2 * 2.1))
+    classic_worst = std::max(classic_worst, (classic[i] - slope).norm() / slope.norm());
+  CHECK(classic_worst > 0.05);
 }
 
 TEST_CASE("CMPS gradient: pair terms cancel; its value on a linear field is reported",
