@@ -44,7 +44,7 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
       });
     system_.symmetry = symmetry_;
     std::visit(
-        [&](const auto& constraint, const auto& density) {
+        [&](const auto& constraint, const auto& density, const auto& lap) {
           auto source = [&](std::size_t i) {
             const bool own = pore_pressure_ && own_reference_[i];
             return constraint.source(dt, n_[i], own ? n_start_[i] : ref_.n0[i], div_[i]);
@@ -52,10 +52,11 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
           auto factor = [&](std::size_t i, std::size_t j) {
             return density.factor(cloud.density, i, j);
           };
-          assemble_ppe(cloud, list_, lap_coefficient_, constraint.diagonal(dt), source, factor,
-                       face_, system_);
+          auto weight = [&](const NeighbourPair<2>& pair) { return lap.pair_weight(pair); };
+          assemble_ppe(cloud, list_, lap_coefficient_, weight, constraint.diagonal(dt), source,
+                       factor, face_, system_);
         },
-        settings_.constraint, settings_.ppe_density);
+        settings_.constraint, settings_.ppe_density, ops.laplacian);
     report.unknowns = m;
   }
   {

@@ -3,10 +3,11 @@
 //
 // For an unknown particle i (fluid, soil or wall, not on the free surface; dummy particles never
 // are), with the Laplacian row coefficient c_i, the pair density factor f_ij and the constraint
-// source s_i:
-//   c_i sum_j w_lap_ij f_ij (p_j - p_i) - (alpha / dt^2) p_i = s_i
+// source s_i, and the Laplacian policy's pair weight a_ij (laplacian.hpp: w_lap_ij, or
+// w_lap_ij / r_ij^2):
+//   c_i sum_j a_ij f_ij (p_j - p_i) - (alpha / dt^2) p_i = s_i
 // is stored divided by -c_i, i.e. row i of A p = b is
-//   A_ii = sum_j w_lap_ij f_ij + alpha / (c_i dt^2),   A_ij = -w_lap_ij f_ij (j unknown),   b_i =
+//   A_ii = sum_j a_ij f_ij + alpha / (c_i dt^2),   A_ij = -a_ij f_ij (j unknown),   b_i =
 //   -s_i / c_i,
 // summing over non-dummy neighbours; surface neighbours are Dirichlet p = 0 and drop out of the
 // row. A pair of a fluid row with a solid face (face[j], soil_boundary.hpp) is left out: no flux
@@ -58,12 +59,13 @@ inline void sort_row(int* column, double* value, int count) {
     }
 }
 
-// Fills A and b. source(i) gives s_i, diagonal the alpha / dt^2 term, factor(i, j) the pair density
-// factor, face the solid faces (or empty).
-template <class Source, class Factor>
+// Fills A and b. weight(pair) gives a_ij, source(i) s_i, diagonal the alpha / dt^2 term,
+// factor(i, j) the pair density factor, face the solid faces (or empty).
+template <class Weight, class Source, class Factor>
 void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
-                  std::span<const double> c, double diagonal, const Source& source,
-                  const Factor& factor, std::span<const char> face, PpeSystem& system) {
+                  std::span<const double> c, const Weight& weight, double diagonal,
+                  const Source& source, const Factor& factor, std::span<const char> face,
+                  PpeSystem& system) {
   const auto& row_of = system.row_of;
   const std::size_t m = system.particle_of.size();
   std::vector<int> outer(m + 1, 0);
@@ -94,7 +96,7 @@ void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
     for (const auto& pair : list.of(i)) {
       if (!ppe_pair_counted(cloud, face, i, pair))
         continue;
-      const double a = pair.w_lap * factor(i, static_cast<std::size_t>(pair.j));
+      const double a = weight(pair) * factor(i, static_cast<std::size_t>(pair.j));
       diag += a;
       const int col = row_of[pair.j];
       if (col < 0)

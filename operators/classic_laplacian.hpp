@@ -24,6 +24,11 @@ struct ClassicLaplacian {
     const double denominator = ref.lambda0[i] * ref.n0_lap[i];
     return denominator > 0.0 ? 2.0 * D / denominator : 0.0;
   }
+
+  template <int D>
+  double pair_weight(const NeighbourPair<D>& pair) const {
+    return pair.w_lap;
+  }
 };
 
 } // namespace mpslab

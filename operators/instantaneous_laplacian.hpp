@@ -27,6 +27,11 @@ struct InstantaneousLaplacian {
       denominator += pair.r2 * pair.w_lap;
     return denominator > 0.0 ? 2.0 * D / denominator : 0.0;
   }
+
+  template <int D>
+  double pair_weight(const NeighbourPair<D>& pair) const {
+    return pair.w_lap;
+  }
 };
 
 } // namespace mpslab

@@ -1,8 +1,9 @@
 // The Laplacian operator, one template on its own Laplacian policy (classic_laplacian.hpp,
-// instantaneous_laplacian.hpp). Every policy gives a row coefficient c_i so that
-//   lap phi_i = c_i sum_j w_lap_ij (phi_j - phi_i);
-// the pressure Poisson assembly builds its matrix from c_i and the stored w_lap
-// (laplacian_coefficients), the explicit step applies laplacian() to scalar or vector fields.
+// instantaneous_laplacian.hpp, inverse_square_laplacian.hpp). Every policy gives a row coefficient
+// c_i and a pair weight a_ij (the stored w_lap_ij, or w_lap_ij / r_ij^2) so that
+//   lap phi_i = c_i sum_j a_ij (phi_j - phi_i);
+// the pressure Poisson assembly builds its matrix from c_i and a_ij (laplacian_coefficients),
+// the explicit step applies laplacian() to scalar or vector fields.
 // pair_factor(i, j) multiplies each pair term, e.g. a pair viscosity nu_ij or a pair density
 // coefficient 2 / (rho_i + rho_j).
 #pragma once
@@ -26,6 +27,7 @@ concept LaplacianPolicyFor = requires(const P& policy, std::size_t i, NeighbourR
   { P::name } -> std::convertible_to<std::string_view>;
   { P::description } -> std::convertible_to<std::string_view>;
   { policy.template coefficient<D>(i, pairs, ref) } -> std::convertible_to<double>;
+  { policy.template pair_weight<D>(NeighbourPair<D>{}) } -> std::convertible_to<double>;
 };
 
 struct UnitPairFactor {
@@ -56,7 +58,8 @@ void laplacian_of_field(const Laplacian& policy, const NeighbourList<D>& list,
     else
       sum = Field::Zero();
     for (const auto& pair : pairs)
-      sum += (pair.w_lap * pair_factor(i, pair.j)) * (phi[pair.j] - phi[i]);
+      sum +=
+          (policy.template pair_weight<D>(pair) * pair_factor(i, pair.j)) * (phi[pair.j] - phi[i]);
     lap[i] = policy.template coefficient<D>(i, pairs, ref) * sum;
   });
 }

@@ -35,6 +35,7 @@
 
 #include "operators/classic_laplacian.hpp"
 #include "operators/instantaneous_laplacian.hpp"
+#include "operators/inverse_square_laplacian.hpp"
 #include "operators/laplacian.hpp"
 
 #include "operators/alpha_shape_surface.hpp"
@@ -64,7 +65,8 @@ using WeightPolicy = std::variant<NoWeightScaling, LengthRatioWeight, VolumeRati
 using GradientPolicy =
     std::variant<ClassicGradient, DirectionalGradient, CmpsGradient, CorrectedGradient>;
 using DivergencePolicy = std::variant<ClassicDivergence, DirectionalDivergence>;
-using LaplacianPolicy = std::variant<ClassicLaplacian, InstantaneousLaplacian>;
+using LaplacianPolicy =
+    std::variant<ClassicLaplacian, InstantaneousLaplacian, InverseSquareLaplacian>;
 using FreeSurfacePolicy =
     std::variant<NumberDensitySurface, AreaSurface, AreaScaledSurface, AreaCoveredSurface,
                  NeighbourCountSurface, AlphaShapeSurface>;

@@ -197,13 +197,13 @@ TEMPLATE_LIST_TEST_CASE("Laplacian of a quadratic is exact on a full lattice, 2D
       CHECK(lap_u[i].x() == Approx(2.0).epsilon(1e-10));
       CHECK(lap_u[i].y() == Approx(-2.0).epsilon(1e-10));
     }
-    // The row coefficient reproduces the operator: lap phi_i = c_i sum_j w_lap (phi_j - phi_i).
+    // The row coefficient reproduces the operator: lap phi_i = c_i sum_j a_ij (phi_j - phi_i).
     std::vector<double> c(cloud.size());
     laplacian_coefficients(TestType{}, lists.list, lists.ref, c);
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       double sum = 0.0;
       for (const auto& pair : lists.list.of(i))
-        sum += pair.w_lap * (f[pair.j] - f[i]);
+        sum += TestType{}.pair_weight(pair) * (f[pair.j] - f[i]);
       CHECK(c[i] * sum == Approx(lap[i]).epsilon(1e-13));
     }
   }
