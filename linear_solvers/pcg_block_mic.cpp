@@ -19,9 +19,13 @@
 // DIC of S, and stops on the residual of the original system, ||b - Ax|| = ||diag(e)^{-1} (e b -
 // S x)||, so the tolerance means what it means for every other solver. S is a scaled copy of A
 // (nnz values and indices); a matrix declared symmetric runs exactly as in pcg_block_mic, and a
-// general matrix with no such scaling is refused.
+// general matrix with no such scaling is refused. Where e has rows of particles more than sqrt 2
+// times the smallest, the CG is deflated by the indicator of each cluster of them and its neighbour
+// rows (cluster_deflation.hpp: the seed's dry pile of grains is a weakly grounded region whose
+// near-constant mode MIC misses); a matrix without such rows runs as before, bit for bit.
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/block_incomplete_cholesky.hpp"
+#include "linear_solvers/cluster_deflation.hpp"
 #include "linear_solvers/row_symmetrisation.hpp"
 #include "linear_solvers/solver_support.hpp"
 #include "linear_solvers/team_cg.hpp"
@@ -96,6 +100,7 @@ public:
       partition = contiguous(partition);
     }
     preconditioner_.factorise(*A_, partition, relaxation);
+    deflation_.build(*A_, scale_); // no large rows (or no scale): inactive
     computed_ = true;
   }
 
@@ -128,7 +133,12 @@ public:
                                ? ""
                                : " on the row-scaled symmetric diag(e) A (max mismatch " +
                                      detail::format_double(symmetrisation_.mismatch()) + ")";
-    return "mpslab conjugate gradients" + on +
+    const std::string deflated = deflation_.active()
+                                     ? ", deflated on " + std::to_string(deflation_.vectors()) +
+                                           " large-particle cluster(s) (" +
+                                           std::to_string(deflation_.support_rows()) + " rows)"
+                                     : "";
+    return "mpslab conjugate gradients" + on + deflated +
            ", block-parallel modified diagonal incomplete Cholesky (DIC) "
            "(omega " +
            detail::format_double(relaxation) + ", " + std::to_string(threads_) +
@@ -204,9 +214,12 @@ private:
   // CG from the current x and r = b - A x; returns the number of iterations.
   int iterate(Eigen::VectorXd& x, double b_norm, int budget) {
     const double* inverse = inverse_scale_.empty() ? nullptr : inverse_scale_.data();
+    const ClusterDeflation* deflation = deflation_.active() ? &deflation_ : nullptr;
+    if (deflation)
+      deflation->start(x.data(), r_.data());
     return team_cg(*A_, preconditioner_, inverse,
                    {x.data(), r_.data(), z_.data(), p_.data(), q_.data()},
-                   settings_.tolerance * b_norm, budget);
+                   settings_.tolerance * b_norm, budget, deflation);
   }
 
   LinearSolverSettings settings_;
@@ -221,6 +234,7 @@ private:
   std::vector<double> inverse_scale_; // 1 / e_i in the order of A_, empty when A is solved as given
   Eigen::VectorXd rhs_;
   BlockIncompleteCholesky preconditioner_;
+  ClusterDeflation deflation_;
   int threads_ = 1;
   Eigen::VectorXd r_, z_, p_, q_;
   std::vector<double> partial_;

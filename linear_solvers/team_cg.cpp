@@ -23,7 +23,7 @@ double total(const std::vector<Partial>& partial) {
 } // namespace
 
 int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const double* inverse_scale,
-            const CgVectors& v, double target, int budget) {
+            const CgVectors& v, double target, int budget, const ClusterDeflation* deflation) {
   const int blocks = M.blocks();
   const auto& start = M.partition().part_start;
   const int n = static_cast<int>(A.rows());
@@ -48,6 +48,15 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
     const int s_lo = separator + static_cast<int>(static_cast<long>(n - separator) * t / team);
     const int s_hi =
         separator + static_cast<int>(static_cast<long>(n - separator) * (t + 1) / team);
+    // z -= Z E^{-1} W^T z (z complete after apply_in_team's last barrier); r.z stays that of the
+    // unprojected z (Saad et al. 2000, alg. 2.1).
+    auto project = [&](int thread) {
+      if (!deflation)
+        return;
+      if (thread == 0)
+        deflation->project(z);
+#pragma omp barrier
+    };
     auto for_mine = [&](auto&& f) {
       for (int i = lo; i < hi; ++i)
         f(i);
@@ -55,6 +64,7 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
         f(i);
     };
     double rz = M.apply_in_team(r, z);
+    project(t);
     for_mine([&](int i) { p[i] = z[i]; });
 #pragma omp barrier
     for (int k = 1; k <= budget; ++k) {
@@ -91,6 +101,7 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
         break;
       }
       const double rz_new = M.apply_in_team(r, z);
+      project(t);
       const double beta = rz_new / rz;
       rz = rz_new;
       for_mine([&](int i) { p[i] = z[i] + beta * p[i]; });

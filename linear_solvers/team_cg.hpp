@@ -12,11 +12,12 @@
 // are summed per thread in row order and the partial sums added in thread order (every thread
 // adds them itself, so all take the same branch): the result depends on the thread count only,
 // and on one thread the arithmetic is that of a serial loop. Six barriers an iteration, no
-// atomics. ordered_sum is the same fixed-order sum for the solver's one-off sums (||b||, the true
-// residual).
+// atomics (seven with a deflation, cluster_deflation.hpp). ordered_sum is the same fixed-order sum
+// for the solver's one-off sums (||b||, the true residual).
 #pragma once
 
 #include "linear_solvers/block_incomplete_cholesky.hpp"
+#include "linear_solvers/cluster_deflation.hpp"
 #include "linear_solvers/linear_solver.hpp"
 
 #include <omp.h>
@@ -34,9 +35,12 @@ struct CgVectors {
 };
 
 // Runs at most `budget` iterations from x (r = b - A x given); inverse_scale may be null (s = 1).
+// With a deflation (not null), r must be deflated on entry (ClusterDeflation::start) and every z
+// is projected (z -= Z E^{-1} W^T z, on thread 0, one more barrier) before it enters p.
 // Returns the number of iterations done (a breakdown p.q <= 0 ends the run too).
 int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const double* inverse_scale,
-            const CgVectors& v, double target, int budget);
+            const CgVectors& v, double target, int budget,
+            const ClusterDeflation* deflation = nullptr);
 
 // sum over i of f(i), each thread summing one contiguous range, the ranges added in order.
 template <class F>
