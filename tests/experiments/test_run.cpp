@@ -25,8 +25,11 @@ std::string slurp(const fs::path& p) {
 
 nlohmann::json run(const std::string& name, const std::vector<std::string>& overrides,
                    const std::string& experiment = "dam_break") {
+  // "name" is experiments/name/name.toml, "folder/config" is experiments/folder/config.toml
   const std::string config =
-      std::string(MPSLAB_SOURCE_DIR) + "/experiments/" + experiment + "/" + experiment + ".toml";
+      std::string(MPSLAB_SOURCE_DIR) + "/experiments/" +
+      (experiment.find('/') == std::string::npos ? experiment + "/" + experiment : experiment) +
+      ".toml";
   RunConfig c = load_config(config, overrides);
   c.output.progress = false;
   const std::string folder = std::string(MPSLAB_BINARY_DIR) + "/test_runs/" + name;
@@ -128,6 +131,26 @@ TEST_CASE("coarse dam break with particle shifting (mixed source)", "[run][regre
   CHECK(v["martin_moyce_shifted_rms_rel_error"].get<double>() < 0.08);
   CHECK(std::abs(v["volume_drift"].get<double>()) < 0.05);
   CHECK(std::abs(v["area_drift"].get<double>()) < 0.15);
+  CHECK(s["escaped"] == 0);
+}
+
+TEST_CASE("seed case, non-uniform grains: the front's impact on the pile is passed",
+          "[run][regression]") {
+  // Until session 5 every run of this model blew up when the front reached the pile (0.08-0.13 s
+  // for most piles): the instantaneous Laplacian made the projection overshoot beside the grains
+  // (tests/methods/test_projection_near_grain.cpp). With the config's policies (inverse-square
+  // Laplacian, area_covered, shifting, fluid kept off the soil) the front meets the pile at about
+  // 0.08 s and the run goes on; measured soil kinetic energy to 0.2 s: 1.7-2.3 J/m over 5 piles,
+  // against the water column's 88 J/m of potential energy (blow-ups reach 1e3 J/m and more).
+  const auto s =
+      run("seed_non_uniform_impact",
+          {"time.end=0.2", "soil.perturbation=0.02", "soil.seed=1", "output.snapshot_times=[]"},
+          "seed_comparison/non_uniform");
+  WARN("non-uniform to 0.2 s: soil peak kinetic energy " << s["soil"]["peak_kinetic_energy"]
+                                                         << " J/m, " << s["validation"]);
+  CHECK(s["status"] == "completed");
+  CHECK(s["policies"]["laplacian"] == "inverse_square");
+  CHECK(s["soil"]["peak_kinetic_energy"].get<double>() < 10.0);
   CHECK(s["escaped"] == 0);
 }
 
