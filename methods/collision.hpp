@@ -2,7 +2,10 @@
 // Maruzen): a pair closer than d_c = (L_i + L_j)/2 - (1 - alpha_c) min(L_i, L_j) (alpha_c = 0.5:
 // 0.5 L for equal sizes; a fluid-soil pair uses its own alpha_c_soil, default 0.5 too: at 0.5 a
 // fluid centre may come to 2.5 l0 of a 5 l0 grain's centre and so into the pore of three touching
-// grains, 2.89 l0 from their centres; 0.9 keeps it out) that is approaching exchanges momentum
+// grains, 2.89 l0 from their centres; 0.9 keeps it out; a fluid-wall or fluid-dummy pair uses
+// alpha_c_wall, default 0.5: at 0.5 a fluid particle passing midway between two wall particles of
+// one layer, 0.5 l0 from each, is never closer than d_c and so slips through the layer; above 0.5
+// the layer is closed) that is approaching exchanges momentum
 // along the line of centres with restitution e (0.2):
 //   du_i = (1 + e) m_j / (m_i + m_j) ((u_j - u_i) . n) n,   n = r_ij / |r_ij|,  wall/dummy/soil j
 //   of infinite mass.
@@ -28,6 +31,7 @@ struct TextbookCollision {
   double restitution = 0.2;
   double alpha_c = 0.5;
   double alpha_c_soil = 0.5;
+  double alpha_c_wall = 0.5;
 
   // Returns the number of colliding pairs seen.
   std::size_t apply(ParticleCloud<2>& cloud, const NeighbourList<2>& list, double dt) const {
@@ -41,7 +45,10 @@ struct TextbookCollision {
       for (const auto& pair : list.of(i)) {
         const std::size_t j = pair.j;
         const double L_i = cloud.diameter[i], L_j = cloud.diameter[j];
-        const double alpha = cloud.kind[j] == ParticleKind::soil ? alpha_c_soil : alpha_c;
+        const ParticleKind kind_j = cloud.kind[j];
+        const double alpha = kind_j == ParticleKind::soil    ? alpha_c_soil
+                             : kind_j == ParticleKind::fluid ? alpha_c
+                                                             : alpha_c_wall;
         const double d_c = 0.5 * (L_i + L_j) - (1.0 - alpha) * std::min(L_i, L_j);
         const Vec<2> r =
             cloud.position[j] - cloud.position[i]; // current positions, not the stored pair

@@ -84,6 +84,7 @@ struct PoliciesConfig {
   double collision_restitution = 0.2;
   double collision_ratio = 0.5;       // alpha_c
   double collision_soil_ratio = 0.5;  // alpha_c for fluid-soil pairs
+  double collision_wall_ratio = 0.5;  // alpha_c for fluid-wall and fluid-dummy pairs
   double shifting_coefficient = 0.01; // A of the fickian shifting, dr = -A l0^2 grad C
   double shifting_max = 0.1;          // largest shift per step, in the particle's diameter
 };

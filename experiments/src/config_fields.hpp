@@ -115,6 +115,7 @@ void visit_fields(PoliciesConfig& s, Visitor&& v) {
   v("collision_restitution", s.collision_restitution, non_negative(1.0));
   v("collision_ratio", s.collision_ratio, between(0.0, 1.0));
   v("collision_soil_ratio", s.collision_soil_ratio, between(0.0, 1.0));
+  v("collision_wall_ratio", s.collision_wall_ratio, between(0.0, 1.0));
   v("shifting_coefficient", s.shifting_coefficient, between(0.0, 1.0));
   v("shifting_max", s.shifting_max, between(0.0, 0.5));
 }

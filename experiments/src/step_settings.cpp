@@ -55,6 +55,7 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
     col->restitution = p.collision_restitution;
     col->alpha_c = p.collision_ratio;
     col->alpha_c_soil = p.collision_soil_ratio;
+    col->alpha_c_wall = p.collision_wall_ratio;
   }
   s.ppe_density = choose<PpeDensityPolicy>("ppe_density", p.ppe_density);
   s.negative_pressure = choose<NegativePressurePolicy>("negative_pressure", p.negative_pressure);
