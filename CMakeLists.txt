@@ -29,13 +29,14 @@ endif()
 include(CTest)
 include(cmake/Dependencies.cmake)
 
-# Version and git revision, recorded in every run's summary.json.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE MPSLAB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT MPSLAB_GIT_REVISION)
-  set(MPSLAB_GIT_REVISION "unknown")
-endif()
+# Git revision, recorded in every run's summary.json: generated/git_revision.hpp, rewritten at every
+# build (cmake/git_revision.cmake) so that it names the commit the binary was built from.
+set(MPSLAB_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(mpslab_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${MPSLAB_GENERATED_DIR}/git_revision.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${MPSLAB_GENERATED_DIR}/git_revision.hpp
+  COMMENT "git revision for summary.json")
 
 add_subdirectory(operators)
 add_subdirectory(linear_solvers)

@@ -2,9 +2,11 @@
 file(GLOB MPSLAB_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER MPSLAB_EXPERIMENT_SOURCES EXCLUDE REGEX "/(main|cli)\\.cpp$")
 add_library(mpslab_experiments STATIC ${MPSLAB_EXPERIMENT_SOURCES})
-target_include_directories(mpslab_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(mpslab_experiments PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${MPSLAB_GENERATED_DIR})
+add_dependencies(mpslab_experiments mpslab_git_revision)
 target_compile_definitions(mpslab_experiments PRIVATE
-  MPSLAB_VERSION="${PROJECT_VERSION}" MPSLAB_GIT_REVISION="${MPSLAB_GIT_REVISION}"
+  MPSLAB_VERSION="${PROJECT_VERSION}"
   MPSLAB_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   MPSLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 target_link_libraries(mpslab_experiments PUBLIC mpslab_methods tomlplusplus::tomlplusplus
@@ -29,8 +31,9 @@ endif()
 # The operator-accuracy study (experiments/operator_accuracy/README.md).
 add_executable(operator_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/operator_accuracy.cpp)
 target_link_libraries(operator_accuracy PRIVATE mpslab_operators GSL::gsl)
-target_compile_definitions(operator_accuracy PRIVATE MPSLAB_GIT_REVISION="${MPSLAB_GIT_REVISION}"
-                           MPSLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_include_directories(operator_accuracy PRIVATE ${MPSLAB_GENERATED_DIR})
+add_dependencies(operator_accuracy mpslab_git_revision)
+target_compile_definitions(operator_accuracy PRIVATE MPSLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 set_target_properties(operator_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The linear-solver comparison (experiments/solver_comparison/README.md).

@@ -10,6 +10,8 @@
 // resolution), DIR/fits.csv (observed orders with standard errors) and DIR/run.txt (what ran).
 #include "operators/policies.hpp"
 
+#include "git_revision.hpp" // generated at build time (cmake/git_revision.cmake)
+
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -369,7 +371,7 @@ int main(int argc, char** argv) {
   run << "command:";
   for (int k = 0; k < argc; ++k)
     run << ' ' << argv[k];
-  run << "\ngit_revision: " << MPSLAB_GIT_REVISION << " (at configure time)\ncompiler: GNU "
+  run << "\ngit_revision: " << MPSLAB_GIT_REVISION << "\ncompiler: GNU "
       << __VERSION__ << "\nbuild_type: " << MPSLAB_BUILD_TYPE << "\nre_n: " << s.re_n
       << "\nre_lap: " << s.re_lap << "\nseed: " << s.seed << "\ngrain_ratio: " << s.grain_ratio
       << "\nbox: " << s.box << " m\n";

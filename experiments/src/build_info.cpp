@@ -1,5 +1,7 @@
 #include "experiments/src/build_info.hpp"
 
+#include "git_revision.hpp" // generated at build time (cmake/git_revision.cmake)
+
 namespace mpslab {
 
 BuildInfo build_info() {
