@@ -77,12 +77,12 @@ if [[ $SKIP != *sizes* ]]; then
   # All three clouds with the same EMPS policies and the same solver (set explicitly, whatever the configs say);
   # BENCH_SIZES_REPEATS interleaved runs each, then one run each with the former solver for the ratio.
   # The policy set of non_uniform.toml (session 5: inverse-square Laplacian, area_covered surface, shifting,
-  # fluid kept off the soil's surface).
+  # fluid kept off the soil's surface and out of the wall layer).
   EMPS=(--set policies.radius=averaged --set policies.weight=length_ratio
     --set policies.gradient=directional --set policies.divergence=directional
     --set policies.laplacian=inverse_square --set policies.free_surface=area_covered
     --set policies.constraint=divergence --set policies.shifting=fickian
-    --set policies.collision_soil_ratio=1.0)
+    --set policies.collision_soil_ratio=1.0 --set policies.collision_wall_ratio=0.8)
   short=(--set time.end=0.05 --set "output.snapshot_times=[]")
   sizes_cloud() { # sizes_cloud CLOUD SOLVER TAG
     local config
