@@ -371,9 +371,8 @@ int main(int argc, char** argv) {
   run << "command:";
   for (int k = 0; k < argc; ++k)
     run << ' ' << argv[k];
-  run << "\ngit_revision: " << MPSLAB_GIT_REVISION << "\ncompiler: GNU "
-      << __VERSION__ << "\nbuild_type: " << MPSLAB_BUILD_TYPE << "\nre_n: " << s.re_n
-      << "\nre_lap: " << s.re_lap << "\nseed: " << s.seed << "\ngrain_ratio: " << s.grain_ratio
-      << "\nbox: " << s.box << " m\n";
+  run << "\ngit_revision: " << MPSLAB_GIT_REVISION << "\ncompiler: GNU " << __VERSION__
+      << "\nbuild_type: " << MPSLAB_BUILD_TYPE << "\nre_n: " << s.re_n << "\nre_lap: " << s.re_lap
+      << "\nseed: " << s.seed << "\ngrain_ratio: " << s.grain_ratio << "\nbox: " << s.box << " m\n";
   return 0;
 }
