@@ -41,19 +41,7 @@ ParticleCloud<2> tank_with_grains() {
 }
 
 MpsSettings emps_settings(const std::string& solver) {
-  MpsSettings s;
-  s.operators.neighbours = NeighbourParams{2.1, 3.1, l0};
-  s.operators.radius = AveragedRadius{};
-  s.operators.weight = LengthRatioWeight{};
-  s.operators.gradient = DirectionalGradient{};
-  s.operators.divergence = DirectionalDivergence{};
-  s.operators.laplacian = InstantaneousLaplacian{};
-  s.operators.free_surface = AreaSurface{};
-  s.constraint = DivergenceConstraint{};
-  s.solver.name = solver;
-  s.solver.tolerance = 1e-11;
-  s.tank = TankBounds{20 * l0, 14 * l0, 3 * l0, 2 * l0};
-  return s;
+  return test::emps_tank_settings(l0, InstantaneousLaplacian{}, solver);
 }
 
 } // namespace

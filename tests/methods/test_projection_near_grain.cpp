@@ -44,20 +44,9 @@ ParticleCloud<2> flow_onto_grain() {
 }
 
 MpsSettings emps_settings(const LaplacianPolicy& laplacian) {
-  MpsSettings s;
-  s.operators.neighbours = NeighbourParams{re_n, 3.1, l0};
-  s.operators.radius = AveragedRadius{};
-  s.operators.weight = LengthRatioWeight{};
-  s.operators.gradient = DirectionalGradient{};
-  s.operators.divergence = DirectionalDivergence{};
-  s.operators.laplacian = laplacian;
-  s.operators.free_surface = AreaSurface{};
-  s.constraint = DivergenceConstraint{};
+  MpsSettings s = test::emps_tank_settings(l0, laplacian, "eigen_bicgstab_ilut");
   s.collision = NoCollision{};
   s.gravity = 0.0;
-  s.solver.name = "eigen_bicgstab_ilut";
-  s.solver.tolerance = 1e-11;
-  s.tank = TankBounds{20 * l0, 14 * l0, 3 * l0, 2 * l0};
   return s;
 }
 
