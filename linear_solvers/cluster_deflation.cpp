@@ -50,7 +50,12 @@ void ClusterDeflation::build(const SparseMatrix& S, const std::vector<double>& e
   if (static_cast<int>(e.size()) != n || n == 0)
     return;
 
-  // Large rows: e_i > large_ratio e_min of the component.
+  // Large rows: e_i > large_ratio e_min of the component. None can be when e_max <= large_ratio
+  // e_min over all rows (every component's e_min is at least the global one): a uniform cloud
+  // skips the component search.
+  const auto [e_low, e_high] = std::minmax_element(e.begin(), e.end());
+  if (!(*e_high > large_ratio * *e_low))
+    return;
   std::vector<int> component;
   const int parts = components(S, {}, component);
   std::vector<double> e_min(static_cast<std::size_t>(parts), std::numeric_limits<double>::max());
