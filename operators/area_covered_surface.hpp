@@ -25,11 +25,14 @@
 namespace mpslab {
 
 // sum over the lattice points covered by a particle of diameter L at offset r from i of
-// w(|r + a l0|, R), and their number.
+// w(|r + a l0|, R), and their number. Only points within R of i are weighed (w is zero beyond), and
+// none when every covered point is beyond R (|r| >= reach l0 + R): the same sum, without the root
+// and division of the zero terms (a 5 l0 grain covers 25 points; a fluid neighbour sees 1-6).
 template <int D>
 std::pair<double, int> covered_lattice_weight(const Vec<D>& r, double L, double l0, double R) {
   const double reach = 0.5 * (L + l0) / l0 * (1.0 - 1e-9);
   const int k = static_cast<int>(std::floor(reach));
+  const bool within = r.norm() < reach * l0 + R;
   double sum = 0.0;
   int count = 0;
   std::array<int, D> a;
@@ -39,11 +42,15 @@ std::pair<double, int> covered_lattice_weight(const Vec<D>& r, double L, double 
     for (int d = 0; d < D; ++d)
       a2 += static_cast<double>(a[d]) * a[d];
     if (a2 < reach * reach) {
-      Vec<D> x = r;
-      for (int d = 0; d < D; ++d)
-        x[d] += a[d] * l0;
-      sum += weight(x.norm(), R);
       ++count;
+      if (within) {
+        Vec<D> x = r;
+        for (int d = 0; d < D; ++d)
+          x[d] += a[d] * l0;
+        const double x2 = x.squaredNorm();
+        if (x2 < R * R)
+          sum += weight(std::sqrt(x2), R);
+      }
     }
     int d = 0;
     for (; d < D; ++d) {
