@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace mpslab {
 
@@ -12,6 +13,15 @@ namespace {
 Vec<2> rotate(double angle, const Vec<2>& q) {
   const double c = std::cos(angle), s = std::sin(angle);
   return Vec<2>(c * q.x() - s * q.y(), s * q.x() + c * q.y());
+}
+
+// cos and sin of the body's angle; a body of one member (a DEM grain) has it at its centre, offset
+// zero, and needs neither (the DEM sub-steps place each grain 2-3 times: the trigonometry was 1 %
+// of a seed-case run).
+std::pair<double, double> rotation_of(const RigidBody& body) {
+  if (body.members.size() == 1)
+    return {1.0, 0.0};
+  return {std::cos(body.angle), std::sin(body.angle)};
 }
 
 } // namespace
@@ -58,7 +68,7 @@ RigidBody make_rigid_body(int group, std::vector<std::size_t> members, const Soi
 }
 
 void set_member_velocities(const RigidBody& body, SoilMembers& soil) {
-  const double c = std::cos(body.angle), s = std::sin(body.angle);
+  const auto [c, s] = rotation_of(body);
   for (std::size_t k = 0; k < body.members.size(); ++k) {
     const std::size_t m = body.members[k];
     const Vec<2>& q = body.body_offset[k];
@@ -69,7 +79,7 @@ void set_member_velocities(const RigidBody& body, SoilMembers& soil) {
 }
 
 void place_members(const RigidBody& body, SoilMembers& soil) {
-  const double c = std::cos(body.angle), s = std::sin(body.angle);
+  const auto [c, s] = rotation_of(body);
   for (std::size_t k = 0; k < body.members.size(); ++k) {
     const Vec<2>& q = body.body_offset[k];
     soil.position[body.members[k]] =
