@@ -37,7 +37,8 @@ int components(const SparseMatrix& S, const std::vector<char>& keep, std::vector
 
 } // namespace
 
-void ClusterDeflation::build(const SparseMatrix& S, const std::vector<double>& e) {
+void ClusterDeflation::build(const SparseMatrix& S, const std::vector<double>& e,
+                             const std::vector<int>& given_component) {
   support_start_.assign(1, 0);
   support_row_.clear();
   w_start_.assign(1, 0);
@@ -56,8 +57,11 @@ void ClusterDeflation::build(const SparseMatrix& S, const std::vector<double>& e
   const auto [e_low, e_high] = std::minmax_element(e.begin(), e.end());
   if (!(*e_high > large_ratio * *e_low))
     return;
-  std::vector<int> component;
-  const int parts = components(S, {}, component);
+  std::vector<int> searched;
+  const bool given = static_cast<int>(given_component.size()) == n;
+  const int parts = given ? 1 + *std::max_element(given_component.begin(), given_component.end())
+                          : components(S, {}, searched);
+  const std::vector<int>& component = given ? given_component : searched;
   std::vector<double> e_min(static_cast<std::size_t>(parts), std::numeric_limits<double>::max());
   for (int i = 0; i < n; ++i)
     e_min[component[i]] = std::min(e_min[component[i]], e[i]);

@@ -36,9 +36,12 @@ public:
   static constexpr int max_vectors = 64;
   static constexpr double large_ratio = 2.0; // e_i / e_min of the component
 
-  // S symmetric (CSR), e the row scaling that made it (same order). Leaves K = 0 when no row is
-  // large or E is not positive definite.
-  void build(const SparseMatrix& S, const std::vector<double>& e);
+  // S symmetric (CSR), e the row scaling that made it and `component` the connected component of
+  // each row in the graph of S (both in the same order; RowSymmetrisation::component, which has
+  // them for free; empty: searched here). Leaves K = 0 when no row is large or E is not positive
+  // definite.
+  void build(const SparseMatrix& S, const std::vector<double>& e,
+             const std::vector<int>& component = {});
 
   int vectors() const { return static_cast<int>(support_start_.size()) - 1; }
   bool active() const { return vectors() > 0; }

@@ -82,8 +82,11 @@ public:
     partition_by_level_sets(*A_, threads_, partition);
     order_.clear();
     scale_.clear();
-    if (!inverse_scale_.empty())
+    component_.clear();
+    if (!inverse_scale_.empty()) {
       scale_ = symmetrisation_.scale();
+      component_ = symmetrisation_.component();
+    }
     if (partition.parts() > 1) { // solve in the sweep order: B = P A P^T
       permute_symmetrically(*A_, partition.rows, permuted_);
       if (A_ == &own_)
@@ -92,15 +95,18 @@ public:
       order_ = partition.rows;
       if (!inverse_scale_.empty()) {
         const std::vector<double> e = scale_, inverse = inverse_scale_;
+        const std::vector<int> label = component_;
         for (std::size_t at = 0; at < order_.size(); ++at) {
-          scale_[at] = e[static_cast<std::size_t>(order_[at])];
-          inverse_scale_[at] = inverse[static_cast<std::size_t>(order_[at])];
+          const auto row = static_cast<std::size_t>(order_[at]);
+          scale_[at] = e[row];
+          inverse_scale_[at] = inverse[row];
+          component_[at] = label[row];
         }
       }
       partition = contiguous(partition);
     }
     preconditioner_.factorise(*A_, partition, relaxation);
-    deflation_.build(*A_, scale_); // no large rows (or no scale): inactive
+    deflation_.build(*A_, scale_, component_); // no large rows (or no scale): inactive
     computed_ = true;
   }
 
@@ -229,6 +235,7 @@ private:
   SparseMatrix permuted_;           // P A P^T (more than one thread)
   std::vector<int> order_;          // row at of permuted_ is row order_[at] of A; empty: A itself
   std::vector<double> scale_;       // e_i in the order of A_, empty when A is solved as given
+  std::vector<int> component_;      // the component of row i of A_ (with scale_)
   Eigen::VectorXd permuted_b_, permuted_x_;
   RowSymmetrisation symmetrisation_;
   std::vector<double> inverse_scale_; // 1 / e_i in the order of A_, empty when A is solved as given

@@ -39,11 +39,14 @@ bool RowSymmetrisation::find(const SparseMatrix& A, double tolerance) {
   // e along a breadth-first spanning tree of each connected component (a division per tree edge;
   // the other entries are left to the check below).
   scale_.assign(static_cast<std::size_t>(m), 0.0);
+  component_.resize(static_cast<std::size_t>(m));
   queue_.resize(static_cast<std::size_t>(m));
+  int components = 0;
   for (int root = 0; root < m; ++root) {
     if (scale_[static_cast<std::size_t>(root)] != 0.0)
       continue;
     scale_[static_cast<std::size_t>(root)] = 1.0;
+    component_[static_cast<std::size_t>(root)] = components;
     int head = 0, tail = 0;
     queue_[static_cast<std::size_t>(tail++)] = root;
     while (head < tail) {
@@ -60,9 +63,11 @@ bool RowSymmetrisation::find(const SparseMatrix& A, double tolerance) {
         if (!(e_j > 0.0) || !std::isfinite(e_j))
           return false; // opposite signs, a one-sided zero or no partner: no positive scaling
         scale_[static_cast<std::size_t>(j)] = e_j;
+        component_[static_cast<std::size_t>(j)] = components;
         queue_[static_cast<std::size_t>(tail++)] = j;
       }
     }
+    ++components;
   }
 
   // The cycle condition, checked on every entry: |e_i a_ij - e_j a_ji| <= tolerance * max(|.|),

@@ -41,11 +41,15 @@ public:
   // The largest relative mismatch of the last successful find() (0 for an exactly symmetrisable
   // A).
   double mismatch() const { return mismatch_; }
+  // The connected component of each row (0, 1, ... in order of their first row) after a successful
+  // find(): e is fixed up to one constant per component.
+  const std::vector<int>& component() const { return component_; }
 
 private:
   std::vector<double> transposed_; // a_ji at the position of a_ij
   std::vector<int> cursor_, queue_;
   std::vector<double> scale_;
+  std::vector<int> component_;
   double mismatch_ = 0.0;
 };
 

@@ -102,3 +102,38 @@ TEST_CASE("cluster deflation is inactive without large rows", "[linear_solvers]"
   CHECK_FALSE(deflation.active());
   CHECK(deflation.support_rows() == 0);
 }
+
+TEST_CASE("cluster deflation from RowSymmetrisation's components is the searched one",
+          "[linear_solvers]") {
+  const DryPileSystem system = make_dry_pile_system();
+  RowSymmetrisation symmetrisation;
+  REQUIRE(symmetrisation.find(system.A));
+  const Scaled s = symmetrise(system);
+  const auto& component = symmetrisation.component();
+  REQUIRE(component.size() == static_cast<std::size_t>(system.A.rows()));
+  ClusterDeflation searched, given;
+  searched.build(s.S, s.e);
+  given.build(s.S, s.e, component);
+  REQUIRE(given.vectors() == searched.vectors());
+  CHECK(given.support_rows() == searched.support_rows());
+  Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(system.A.rows(), -1.0, 2.0), y = z;
+  searched.project(z.data());
+  given.project(y.data());
+  CHECK((z - y).norm() == 0.0);
+}
+
+TEST_CASE("RowSymmetrisation labels each connected component", "[linear_solvers]") {
+  // Two uncoupled 2 x 2 blocks, each symmetrisable: rows 0, 1 and rows 2, 3.
+  SparseMatrix A(4, 4);
+  std::vector<Eigen::Triplet<double, int>> entries{{0, 0, 2.0},  {0, 1, -1.0}, {1, 0, -2.0},
+                                                   {1, 1, 4.0},  {2, 2, 3.0},  {2, 3, -1.0},
+                                                   {3, 2, -0.5}, {3, 3, 1.0}};
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  RowSymmetrisation symmetrisation;
+  REQUIRE(symmetrisation.find(A));
+  CHECK(symmetrisation.component() == std::vector<int>{0, 0, 1, 1});
+  const auto& e = symmetrisation.scale();
+  CHECK(e[0] * -1.0 == Approx(e[1] * -2.0));
+  CHECK(e[2] * -1.0 == Approx(e[3] * -0.5));
+}
