@@ -104,10 +104,9 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
   shifting_phase(cloud, report);
   if (pore_pressure_) {
     // Soil rows, and wall rows with soil in range, measure their density error against the start
-    // of the step (soil_pressure.hpp).
+    // of the step (soil_pressure.hpp); n_start_ is computed for those rows only.
     Stopwatch watch(times_.assembly);
     n_start_.assign(n, 0.0);
-    mpslab::number_density<2>(list_, n_start_);
     own_reference_.assign(n, 0);
     for_each_particle(n, [&](std::size_t i) {
       own_reference_[i] = cloud.kind[i] == ParticleKind::soil;
@@ -117,6 +116,8 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
             own_reference_[i] = 1;
             break;
           }
+      if (own_reference_[i])
+        n_start_[i] = number_density_of<2>(list_.of(i));
     });
   }
   explicit_phase(cloud, dt);
