@@ -37,11 +37,13 @@ MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
   settings_.operators.neighbours.skin = 0.4 * settings_.operators.neighbours.l0;
   NeighbourParams exact = settings_.operators.neighbours;
   exact.skin = 0.0;
-  if (solid_face_ && (std::holds_alternative<CmpsGradient>(settings_.operators.gradient) ||
-                      std::holds_alternative<CorrectedGradient>(settings_.operators.gradient)))
+  if (solid_face_ &&
+      (std::holds_alternative<CmpsGradient>(settings_.operators.gradient) ||
+       std::holds_alternative<CorrectedGradient>(settings_.operators.gradient) ||
+       std::holds_alternative<CorrectedMinimumGradient>(settings_.operators.gradient)))
     throw std::invalid_argument(
         "policies.soil_boundary = 'solid_face' needs a gradient linear in p_j - p^_i (classic or "
-        "directional); the CMPS gradient also reads p^_j and the corrected one p_i: choose "
+        "directional); the CMPS gradient also reads p^_j and the corrected ones C_i: choose "
         "soil_boundary = 'dirichlet'");
   if (solid_face_)
     for (const auto& info : linear_solver_list())

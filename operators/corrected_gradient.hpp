@@ -22,6 +22,27 @@
 
 namespace mpslab {
 
+// C_i^{-1} sum_j (p_j - base) r_ij w_ij / r_ij^2 with C_i as above (the classic d / n0_i where
+// C_i is near singular); base = p_i here, p^_i in corrected_minimum_gradient.hpp.
+template <int D>
+Vec<D> corrected_pressure_sum(std::size_t i, NeighbourRange<D> pairs, std::span<const double> p,
+                              double base, const ReferenceValues& ref) {
+  Vec<D> sum = Vec<D>::Zero();
+  Eigen::Matrix<double, D, D> C = Eigen::Matrix<double, D, D>::Zero();
+  for (const auto& pair : pairs) {
+    const double w_over_r2 = pair.w_n / pair.r2;
+    sum += ((p[pair.j] - base) * w_over_r2) * pair.r;
+    C += w_over_r2 * pair.r * pair.r.transpose();
+  }
+  const double scale = C.trace() / D;
+  double threshold = 1e-6;
+  for (int k = 0; k < D; ++k)
+    threshold *= scale;
+  if (scale > 0.0 && C.determinant() > threshold)
+    return C.inverse() * sum;
+  return ref.n0[i] > 0.0 ? Vec<D>(sum * (D / ref.n0[i])) : Vec<D>::Zero();
+}
+
 struct CorrectedGradient {
   static constexpr std::string_view name = "corrected";
   static constexpr std::string_view description =
@@ -30,20 +51,7 @@ struct CorrectedGradient {
   template <int D>
   Vec<D> at(std::size_t i, NeighbourRange<D> pairs, std::span<const double> p,
             std::span<const double> /*p_hat*/, const ReferenceValues& ref) const {
-    Vec<D> sum = Vec<D>::Zero();
-    Eigen::Matrix<double, D, D> C = Eigen::Matrix<double, D, D>::Zero();
-    for (const auto& pair : pairs) {
-      const double w_over_r2 = pair.w_n / pair.r2;
-      sum += ((p[pair.j] - p[i]) * w_over_r2) * pair.r;
-      C += w_over_r2 * pair.r * pair.r.transpose();
-    }
-    const double scale = C.trace() / D;
-    double threshold = 1e-6;
-    for (int k = 0; k < D; ++k)
-      threshold *= scale;
-    if (scale > 0.0 && C.determinant() > threshold)
-      return C.inverse() * sum;
-    return ref.n0[i] > 0.0 ? Vec<D>(sum * (D / ref.n0[i])) : Vec<D>::Zero();
+    return corrected_pressure_sum<D>(i, pairs, p, p[i], ref);
   }
 };
 

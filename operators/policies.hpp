@@ -26,6 +26,7 @@
 #include "operators/classic_gradient.hpp"
 #include "operators/cmps_gradient.hpp"
 #include "operators/corrected_gradient.hpp"
+#include "operators/corrected_minimum_gradient.hpp"
 #include "operators/directional_gradient.hpp"
 #include "operators/gradient.hpp"
 
@@ -62,8 +63,8 @@ namespace mpslab {
 
 using RadiusPolicy = std::variant<UniformRadius, AveragedRadius>;
 using WeightPolicy = std::variant<NoWeightScaling, LengthRatioWeight, VolumeRatioWeight>;
-using GradientPolicy =
-    std::variant<ClassicGradient, DirectionalGradient, CmpsGradient, CorrectedGradient>;
+using GradientPolicy = std::variant<ClassicGradient, DirectionalGradient, CmpsGradient,
+                                    CorrectedGradient, CorrectedMinimumGradient>;
 using DivergencePolicy = std::variant<ClassicDivergence, DirectionalDivergence>;
 using LaplacianPolicy =
     std::variant<ClassicLaplacian, InstantaneousLaplacian, InverseSquareLaplacian>;

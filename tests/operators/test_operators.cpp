@@ -63,7 +63,8 @@ TEMPLATE_LIST_TEST_CASE("gradient of a constant is zero everywhere", "[gradient]
 }
 
 TEMPLATE_TEST_CASE("gradient of a linear field is exact on the lattice interior", "[gradient]",
-                   ClassicGradient, DirectionalGradient, CorrectedGradient) {
+                   ClassicGradient, DirectionalGradient, CorrectedGradient,
+                   CorrectedMinimumGradient) {
   const ParticleCloud<2> cloud = square_block<2>(20, l0);
   const Vec<2> slope(3.0e4, -1.5e4);
   std::vector<double> p(cloud.size());
