@@ -170,3 +170,29 @@ TEST_CASE("coarse hydrostatic tank: probe pressure near rho g h", "[run][regress
           (constraint == "density" ? 0.3 : 0.1));
   }
 }
+
+TEST_CASE("coarse hydrostatic tank with the mixed source: corrected_minimum keeps the probe quiet",
+          "[run][regression]") {
+  // Issue 5's noise: with the classic gradient the still tank's particles start to move and the
+  // probe pressure with them; the corrective matrix on the p^ form (corrected_minimum) keeps it
+  // near rho g h. Measured at l0 = h/20, 2 s, the last second: probe std 23.7 % (classic) against
+  // 6.8 % (corrected_minimum), spurious kinetic energy 0.22 against 0.076 J/m, means +1.7 % and
+  // -1.2 % (at l0 = 5 mm, 3 s, experiments/hydrostatic/README.md: 51.7 % against 1.8 %).
+  const std::vector<std::string> coarse{"particles.l0=0.01", "time.end=2.0",
+                                        "output.hydrostatic_window=1.0",
+                                        "policies.constraint=mixed", "output.snapshot_times=[]"};
+  const auto classic = run("hydro_mixed_classic_2s", coarse, "hydrostatic");
+  const auto corrected =
+      run("hydro_mixed_corrected_minimum_2s",
+          coarse + std::vector<std::string>{"policies.gradient=corrected_minimum"}, "hydrostatic");
+  const auto& a = classic["validation"];
+  const auto& b = corrected["validation"];
+  WARN("classic: mean " << a["hydrostatic_mean_rel_error"] << ", std " << a["hydrostatic_std_rel"]
+                        << "; corrected_minimum: mean " << b["hydrostatic_mean_rel_error"]
+                        << ", std " << b["hydrostatic_std_rel"]);
+  CHECK(corrected["policies"]["gradient"] == "corrected_minimum");
+  CHECK(b["hydrostatic_std_rel"].get<double>() < 0.12);
+  CHECK(b["hydrostatic_std_rel"].get<double>() < 0.5 * a["hydrostatic_std_rel"].get<double>());
+  CHECK(std::abs(b["hydrostatic_mean_rel_error"].get<double>()) < 0.05);
+  CHECK(b["spurious_kinetic_energy"].get<double>() < a["spurious_kinetic_energy"].get<double>());
+}
