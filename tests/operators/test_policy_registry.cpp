@@ -48,7 +48,8 @@ TEST_CASE("an unknown name is an error listing the valid ones", "[policies]") {
     FAIL("no exception");
   } catch (const std::invalid_argument& e) {
     CHECK(std::string(e.what()) ==
-          "unknown gradient policy 'lsmps'; valid: classic, directional, cmps, corrected");
+          "unknown gradient policy 'lsmps'; valid: classic, directional, cmps, corrected, "
+          "corrected_minimum");
   }
 }
 
