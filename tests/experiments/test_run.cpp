@@ -7,6 +7,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <omp.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,8 +25,23 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// The runs here have a few hundred to a few thousand particles: one OpenMP thread each. ctest runs
+// two tests at once on the 2 cores, and two threads per run would oversubscribe them (measured: the
+// coarse hydrostatic test 149 s instead of about 25 s).
+class OneThread {
+public:
+  OneThread() : before_(omp_get_max_threads()) { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(before_); }
+  OneThread(const OneThread&) = delete;
+  OneThread& operator=(const OneThread&) = delete;
+
+private:
+  int before_;
+};
+
 nlohmann::json run(const std::string& name, const std::vector<std::string>& overrides,
                    const std::string& experiment = "dam_break") {
+  const OneThread one_thread;
   // "name" is experiments/name/name.toml, "folder/config" is experiments/folder/config.toml
   const std::string config =
       std::string(MPSLAB_SOURCE_DIR) + "/experiments/" +
