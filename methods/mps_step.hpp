@@ -43,6 +43,7 @@ struct MpsSettings {
   CollisionPolicy collision = TextbookCollision{};
   PpeDensityPolicy ppe_density = PairAverageDensity{};
   NegativePressurePolicy negative_pressure = ClampNegativePressure{};
+  SurfacePressurePolicy surface_pressure = ParticleSurfacePressure{};
   EscapePolicy escape = RemoveEscaped{};
   SoilPressurePolicy soil_pressure = PorePressureSoil{};
   SoilBoundaryPolicy soil_boundary = DirichletSoilBoundary{};

@@ -35,7 +35,9 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
     if (solid_face_)
       for_each_particle(
           n, [&](std::size_t i) { face_[i] = surface_[i] && cloud.kind[i] == ParticleKind::soil; });
-    number_ppe_unknowns(cloud, list_, surface_, face_, system_);
+    const bool at_interface =
+        std::visit([](const auto& s) { return s.at_interface; }, settings_.surface_pressure);
+    number_ppe_unknowns(cloud, list_, surface_, face_, at_interface, system_);
     const std::size_t m = system_.particle_of.size();
     system_.x.setZero(static_cast<Eigen::Index>(m));
     if (settings_.warm_start)
@@ -54,7 +56,9 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
           };
           auto weight = [&](const NeighbourPair<2>& pair) { return lap.pair_weight(pair); };
           assemble_ppe(cloud, list_, lap_coefficient_, weight, constraint.diagonal(dt), source,
-                       factor, face_, system_);
+                       factor, face_,
+                       at_interface ? std::span<const char>(surface_) : std::span<const char>(),
+                       system_);
         },
         settings_.constraint, settings_.ppe_density, ops.laplacian);
     report.unknowns = m;

@@ -6,11 +6,13 @@ namespace mpslab {
 
 void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
                          std::span<const char> surface, std::span<const char> face,
-                         PpeSystem& system) {
+                         bool surface_unknowns, PpeSystem& system) {
   const std::size_t n = cloud.size();
   system.row_of.assign(n, -1);
   for_each_particle(n, [&](std::size_t i) {
-    if (cloud.kind[i] == ParticleKind::dummy || surface[i])
+    if (cloud.kind[i] == ParticleKind::dummy)
+      return;
+    if (surface[i] && (!surface_unknowns || (!face.empty() && face[i])))
       return;
     for (const auto& pair : list.of(i))
       if (ppe_pair_counted(cloud, face, i, pair)) {

@@ -10,9 +10,11 @@
 //   A_ii = sum_j a_ij f_ij + alpha / (c_i dt^2),   A_ij = -a_ij f_ij (j unknown),   b_i =
 //   -s_i / c_i,
 // summing over non-dummy neighbours; surface neighbours are Dirichlet p = 0 and drop out of the
-// row. A pair of a fluid row with a solid face (face[j], soil_boundary.hpp) is left out: no flux
-// across the face. Dividing by c_i changes no solution and keeps the classic matrix symmetric even
-// where soil particles have their own c_i.
+// row. Under the `interface` surface condition (surface_pressure.hpp) a surface particle is an
+// unknown whose row is the ghost boundary condition: A_ii = sum_j a_ij f_ij + m_i / d_i, b_i = 0. A
+// pair of a fluid row with a solid face (face[j], soil_boundary.hpp) is left out: no flux across
+// the face. Dividing by c_i changes no solution and keeps the classic matrix symmetric even where
+// soil particles have their own c_i.
 #pragma once
 
 #include "linear_solvers/linear_solver.hpp"
@@ -45,10 +47,11 @@ inline bool ppe_pair_counted(const ParticleCloud<2>& cloud, std::span<const char
   return face.empty() || !face[pair.j] || cloud.kind[i] != ParticleKind::fluid;
 }
 
-// Decides the unknowns: not dummy, not on the surface, and with at least one counted pair.
+// Decides the unknowns: not dummy, not on the surface (unless surface_unknowns, and then not a
+// solid face), and with at least one counted pair.
 void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
                          std::span<const char> surface, std::span<const char> face,
-                         PpeSystem& system);
+                         bool surface_unknowns, PpeSystem& system);
 
 // Sorts one CSR row by column (insertion sort: rows are short).
 inline void sort_row(int* column, double* value, int count) {
@@ -60,12 +63,13 @@ inline void sort_row(int* column, double* value, int count) {
 }
 
 // Fills A and b. weight(pair) gives a_ij, source(i) s_i, diagonal the alpha / dt^2 term,
-// factor(i, j) the pair density factor, face the solid faces (or empty).
+// factor(i, j) the pair density factor, face the solid faces (or empty), interface the particles
+// whose row is the interface condition (or empty: none).
 template <class Weight, class Source, class Factor>
 void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
                   std::span<const double> c, const Weight& weight, double diagonal,
                   const Source& source, const Factor& factor, std::span<const char> face,
-                  PpeSystem& system) {
+                  std::span<const char> interface, PpeSystem& system) {
   const auto& row_of = system.row_of;
   const std::size_t m = system.particle_of.size();
   std::vector<int> outer(m + 1, 0);
@@ -90,7 +94,9 @@ void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
     // order, so the columns are written sorted with the diagonal in its place; a list in another
     // order is sorted row by row.
     const std::size_t i = system.particle_of[row];
-    double diag = diagonal / c[i];
+    const bool boundary_row = !interface.empty() && interface[i];
+    double diag = boundary_row ? 0.0 : diagonal / c[i];
+    Vec<2> moment = Vec<2>::Zero(); // sum_j a_ij f_ij r_ij, for a boundary row
     int at = outer[row], diagonal_at = -1, last = -1;
     bool sorted = true;
     for (const auto& pair : list.of(i)) {
@@ -98,6 +104,8 @@ void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
         continue;
       const double a = weight(pair) * factor(i, static_cast<std::size_t>(pair.j));
       diag += a;
+      if (boundary_row)
+        moment += a * pair.r;
       const int col = row_of[pair.j];
       if (col < 0)
         continue;
@@ -113,11 +121,13 @@ void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
     }
     if (diagonal_at < 0)
       diagonal_at = at;
+    if (boundary_row)
+      diag += moment.norm() / (0.5 * cloud.diameter[i]);
     inner[diagonal_at] = static_cast<int>(row);
     value[diagonal_at] = diag;
     if (!sorted)
       sort_row(inner + outer[row], value + outer[row], outer[row + 1] - outer[row]);
-    system.b[static_cast<Eigen::Index>(row)] = -source(i) / c[i];
+    system.b[static_cast<Eigen::Index>(row)] = boundary_row ? 0.0 : -source(i) / c[i];
   });
 }
 

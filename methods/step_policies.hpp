@@ -1,7 +1,7 @@
 // The MPS step's own policy axes (method.md section 3), one std::variant each, chosen by name like
 // the operator axes (operators/policies.hpp): constraint, collision, density in the PPE, negative
-// pressure, escaped particles, how soil enters the PPE, how a surface grain bounds the fluid,
-// particle shifting.
+// pressure, where the surface holds p = 0, escaped particles, how soil enters the PPE, how a
+// surface grain bounds the fluid, particle shifting.
 #pragma once
 
 #include "methods/collision.hpp"
@@ -12,6 +12,7 @@
 #include "methods/ppe_density.hpp"
 #include "methods/soil_boundary.hpp"
 #include "methods/soil_pressure.hpp"
+#include "methods/surface_pressure.hpp"
 
 #include <string_view>
 #include <variant>
@@ -47,6 +48,7 @@ using ConstraintPolicy = std::variant<DensityConstraint, DivergenceConstraint, M
 using CollisionPolicy = std::variant<TextbookCollision, NoCollision>;
 using PpeDensityPolicy = std::variant<PairAverageDensity, PerRowDensity>;
 using NegativePressurePolicy = std::variant<ClampNegativePressure, KeepNegativePressure>;
+using SurfacePressurePolicy = std::variant<ParticleSurfacePressure, InterfaceSurfacePressure>;
 using EscapePolicy = std::variant<RemoveEscaped, EscapeIsError>;
 using SoilPressurePolicy = std::variant<PorePressureSoil, MixtureSoil>;
 using SoilBoundaryPolicy = std::variant<DirichletSoilBoundary, SolidFaceSoilBoundary>;

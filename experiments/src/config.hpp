@@ -66,6 +66,7 @@ struct PoliciesConfig {
   std::string collision = "on";
   std::string ppe_density = "pair_average";
   std::string negative_pressure = "clamp";
+  std::string surface_pressure = "particle";
   std::string soil_pressure = "pore_pressure";
   std::string soil_boundary = "dirichlet";
   std::string shifting = "off";

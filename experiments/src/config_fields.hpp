@@ -98,6 +98,7 @@ void visit_fields(PoliciesConfig& s, Visitor&& v) {
   v("collision", s.collision, one_of(policy_names("collision")));
   v("ppe_density", s.ppe_density, one_of(policy_names("ppe_density")));
   v("negative_pressure", s.negative_pressure, one_of(policy_names("negative_pressure")));
+  v("surface_pressure", s.surface_pressure, one_of(policy_names("surface_pressure")));
   v("soil_pressure", s.soil_pressure, one_of(policy_names("soil_pressure")));
   v("soil_boundary", s.soil_boundary, one_of(policy_names("soil_boundary")));
   v("shifting", s.shifting, one_of(policy_names("shifting")));

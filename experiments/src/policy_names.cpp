@@ -29,6 +29,7 @@ std::vector<CatalogueAxis> policy_catalogue() {
   axes.push_back(axis_of<CollisionPolicy>("collision"));
   axes.push_back(axis_of<PpeDensityPolicy>("ppe_density"));
   axes.push_back(axis_of<NegativePressurePolicy>("negative_pressure"));
+  axes.push_back(axis_of<SurfacePressurePolicy>("surface_pressure"));
   axes.push_back(axis_of<SoilPressurePolicy>("soil_pressure"));
   axes.push_back(axis_of<SoilBoundaryPolicy>("soil_boundary"));
   axes.push_back(axis_of<ShiftingPolicy>("shifting"));

@@ -55,6 +55,7 @@ RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) :
                           {"collision", p.collision},
                           {"ppe_density", p.ppe_density},
                           {"negative_pressure", p.negative_pressure},
+                          {"surface_pressure", p.surface_pressure},
                           {"soil_pressure", p.soil_pressure},
                           {"soil_boundary", p.soil_boundary},
                           {"shifting", p.shifting},

@@ -59,6 +59,7 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
   }
   s.ppe_density = choose<PpeDensityPolicy>("ppe_density", p.ppe_density);
   s.negative_pressure = choose<NegativePressurePolicy>("negative_pressure", p.negative_pressure);
+  s.surface_pressure = choose<SurfacePressurePolicy>("surface_pressure", p.surface_pressure);
   s.escape = choose<EscapePolicy>("escape", p.escape);
   s.soil_pressure = choose<SoilPressurePolicy>("soil_pressure", p.soil_pressure);
   s.soil_boundary = choose<SoilBoundaryPolicy>("soil_boundary", p.soil_boundary);

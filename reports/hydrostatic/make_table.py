@@ -44,7 +44,7 @@ def row_of(folder):
     met = (isinstance(mean, float) and isinstance(std, float) and abs(mean) <= 0.01 and std <= 0.02)
     reason = s.get("reason", "")
     pol = s.get("policies", {})
-    return [c, source, pol.get("gradient", "?"), pol.get("laplacian", "?"), pol.get("negative_pressure", "?"), cell(v.get("hydrostatic_expected_pa"), "%.1f"), cell(v.get("hydrostatic_mean_pa"), "%.1f"),
+    return [c, source, pol.get("gradient", "?"), pol.get("laplacian", "?"), pol.get("surface_pressure", "particle"), pol.get("negative_pressure", "?"), cell(v.get("hydrostatic_expected_pa"), "%.1f"), cell(v.get("hydrostatic_mean_pa"), "%.1f"),
             cell(mean, percent=True), cell(std, percent=True).lstrip("+"), cell(v.get("spurious_kinetic_energy")),
             cell(v.get("volume_drift"), percent=True), cell(v.get("area_drift"), percent=True),
             "met" if met else "not met",
@@ -69,8 +69,8 @@ def main():
              " deviation over the last second, relative to rho g (H_eff - y_probe). Spurious kinetic energy: mean"
              " fluid kinetic energy over that second (J per m of depth; the water has 40 kg/m). Build %s." %
              ", ".join(sorted(builds)), "",
-             "| constraint | source parameters | gradient | Laplacian | negative pressure | expected (Pa) | mean (Pa) | mean error"
-             " | std | spurious KE (J/m) | volume drift | area drift | target | status |", "|" + "---|" * 14]
+             "| constraint | source parameters | gradient | Laplacian | surface p = 0 at | negative pressure | expected (Pa) | mean (Pa) | mean error"
+             " | std | spurious KE (J/m) | volume drift | area drift | target | status |", "|" + "---|" * 15]
     if any(r[-1] != "completed" for r in rows):
         lines[2] += " A failed run's window is the last second before its failure."
     lines += ["| " + " | ".join(r) + " |" for r in rows]
