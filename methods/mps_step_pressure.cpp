@@ -47,9 +47,10 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
     system_.symmetry = symmetry_;
     std::visit(
         [&](const auto& constraint, const auto& density, const auto& lap) {
-          auto source = [&](std::size_t i) {
+          auto source = [&](std::size_t i, bool at_reference) {
             const bool own = pore_pressure_ && own_reference_[i];
-            return constraint.source(dt, n_[i], own ? n_start_[i] : ref_.n0[i], div_[i]);
+            const double n0 = own ? n_start_[i] : ref_.n0[i];
+            return constraint.source(dt, at_reference ? n0 : n_[i], n0, div_[i]);
           };
           auto factor = [&](std::size_t i, std::size_t j) {
             return density.factor(cloud.density, i, j);

@@ -16,14 +16,17 @@
 //     Laplacian sum
 //       sum_g a_ig f_ig (p_g - p_i) = -(p_i / d_i) n . sum_g a_ig f_ig r_ig = -p_i m_i / d_i,
 //       m_i = | sum_j a_ij f_ij r_ij |.
-//     Row i is then the boundary condition itself, without the constraint's source:
-//       sum_j a_ij f_ij (p_j - p_i) - p_i m_i / d_i = 0,
-//     i.e. A_ii = sum_j a_ij f_ij + m_i / d_i, b_i = 0 (no alpha term). Only the diagonal changes,
-//     so a symmetric matrix stays symmetric, and m_i > 0 keeps it positive definite. The row
-//     holds exactly for a pressure linear along n that is zero at the interface (a still tank,
-//     test_surface_pressure.cpp). The ghost idea is Gibou et al.'s; the first-moment closure of
-//     the missing neighbours (no normal is needed, only |moment|) and the row without a source
-//     are this code's choices.
+//     Row i is the constraint's row with that ghost term, its source taken at n_i = n0_i:
+//       c_i [sum_j a_ij f_ij (p_j - p_i) - p_i m_i / d_i] = s_i(n0_i, div u*_i),
+//     i.e. A_ii = sum_j a_ij f_ij + m_i / d_i, no alpha term. The velocity-divergence part of the
+//     source (divergence, mixed) keeps the surface particle incompressible; the number-density
+//     part is dropped there because n_i < n0_i at the surface for want of neighbours, not by
+//     compression (the density source then gives b_i = 0: the row is the boundary condition
+//     alone). Only the diagonal changes, so a symmetric matrix stays symmetric, and m_i > 0 keeps
+//     it positive definite. The row holds exactly for a pressure linear along n that is zero at
+//     the interface, with u* uniform (a still tank, test_surface_pressure.cpp). The ghost idea is
+//     Gibou et al.'s; the first-moment closure of the missing neighbours (no normal is needed,
+//     only |moment|) and the source at n0 are this code's choices.
 // A surface particle that is a solid face (soil_boundary.hpp) stays out of the PPE under both.
 #pragma once
 

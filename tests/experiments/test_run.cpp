@@ -213,3 +213,37 @@ TEST_CASE("coarse hydrostatic tank with the mixed source: corrected_minimum keep
   CHECK(std::abs(b["hydrostatic_mean_rel_error"].get<double>()) < 0.05);
   CHECK(b["spurious_kinetic_energy"].get<double>() < a["spurious_kinetic_energy"].get<double>());
 }
+
+TEST_CASE("coarse hydrostatic tank: p = 0 at the interface removes the half-spacing offset",
+          "[run][regression]") {
+  // With p = 0 on the surface particles' centres the probe reads low by about rho g l0 / 2; with
+  // policies.surface_pressure = interface (methods/surface_pressure.hpp) p = 0 sits at H_eff.
+  // Measured at l0 = h/20, 2 s, the last second, mixed source, corrected_minimum, inverse-square
+  // Laplacian: mean -1.7 % (particle) against +0.5 % (interface), std 2.8 % and 3.6 % (at l0 =
+  // 5 mm, 3 s, experiments/hydrostatic/README.md: +0.1 % / 0.9 % with interface).
+  const std::vector<std::string> coarse{"particles.l0=0.01",
+                                        "time.end=2.0",
+                                        "output.hydrostatic_window=1.0",
+                                        "policies.constraint=mixed",
+                                        "output.snapshot_times=[]",
+                                        "policies.gradient=corrected_minimum",
+                                        "policies.laplacian=inverse_square",
+                                        "solver.name=pcg_symmetrised_mic"};
+  const auto particle = run("hydro_surface_particle_2s", coarse, "hydrostatic");
+  const auto interface =
+      run("hydro_surface_interface_2s",
+          coarse + std::vector<std::string>{"policies.surface_pressure=interface"}, "hydrostatic");
+  const auto& a = particle["validation"];
+  const auto& b = interface["validation"];
+  WARN("particle: mean " << a["hydrostatic_mean_rel_error"] << ", std " << a["hydrostatic_std_rel"]
+                         << "; interface: mean " << b["hydrostatic_mean_rel_error"] << ", std "
+                         << b["hydrostatic_std_rel"]);
+  CHECK(interface["policies"]["surface_pressure"] == "interface");
+  const double mean_particle = a["hydrostatic_mean_rel_error"].get<double>();
+  const double mean_interface = b["hydrostatic_mean_rel_error"].get<double>();
+  CHECK(mean_particle < -0.01);
+  CHECK(std::abs(mean_interface) < 0.01);
+  CHECK(std::abs(mean_interface) < 0.5 * std::abs(mean_particle));
+  CHECK(b["hydrostatic_std_rel"].get<double>() < 0.07);
+  CHECK(std::abs(b["volume_drift"].get<double>()) < 0.01);
+}

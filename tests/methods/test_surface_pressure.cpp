@@ -78,8 +78,8 @@ TEST_CASE("interface surface: the top row's PPE row holds the hydrostatic line t
       continue;
     REQUIRE(step.surface()[i]);
     const int row = system.row_of[i];
-    REQUIRE(row >= 0); // an unknown, not a p = 0 node
-    CHECK(system.b[row] == 0.0);
+    REQUIRE(row >= 0);           // an unknown, not a p = 0 node
+    CHECK(system.b[row] == 0.0); // u* = g dt everywhere here: no velocity divergence
     // The ghost term m_i / d_i > 0: every counted neighbour is an unknown here, so without it the
     // diagonal would equal the off-diagonal sum.
     double off = 0.0, diag = 0.0;
