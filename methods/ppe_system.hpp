@@ -12,10 +12,9 @@
 // summing over non-dummy neighbours; surface neighbours are Dirichlet p = 0 and drop out of the
 // row. Under the `interface` surface condition (surface_pressure.hpp) a surface particle is an
 // unknown whose row carries the ghost boundary term, A_ii = sum_j a_ij f_ij + m_i / d_i, no alpha
-// term, and the source at n_i = n0_i (source(i, true)). A
-// pair of a fluid row with a solid face (face[j], soil_boundary.hpp) is left out: no flux across
-// the face. Dividing by c_i changes no solution and keeps the classic matrix symmetric even where
-// soil particles have their own c_i.
+// term, and the source at n_i = n0_i (source(i, true)). A pair of a fluid row with a solid face
+// (face[j], soil_boundary.hpp) is left out: no flux across the face. Dividing by c_i changes no
+// solution and keeps the classic matrix symmetric even where soil particles have their own c_i.
 #pragma once
 
 #include "linear_solvers/linear_solver.hpp"
@@ -64,9 +63,9 @@ inline void sort_row(int* column, double* value, int count) {
 }
 
 // Fills A and b. weight(pair) gives a_ij, source(i, at_reference) s_i (with n_i = n0_i when
-// at_reference), diagonal the alpha / dt^2 term,
-// factor(i, j) the pair density factor, face the solid faces (or empty), interface the particles
-// whose row is the interface condition (or empty: none).
+// at_reference), diagonal the alpha / dt^2 term, factor(i, j) the pair density factor, face the
+// solid faces (or empty), interface the particles whose row is the interface condition (or empty:
+// none).
 template <class Weight, class Source, class Factor>
 void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
                   std::span<const double> c, const Weight& weight, double diagonal,

@@ -57,7 +57,8 @@ nlohmann::json run(const std::string& name, const std::vector<std::string>& over
   return nlohmann::json::parse(slurp(fs::path(folder) / "summary.json"));
 }
 
-// dt_max 1e-3 s is stable at l0 = a/10 (the a/40 experiment runs at 1.25e-4, experiments/dam_break/).
+// dt_max 1e-3 s is stable at l0 = a/10 (the a/40 experiment runs at 1.25e-4,
+// experiments/dam_break/).
 const std::vector<std::string> coarse_dam_break{"particles.l0=0.01", "time.end=0.26",
                                                 "time.dt_max=1e-3", "output.snapshot_times=[0.0]"};
 const std::vector<std::string> emps{
