@@ -32,7 +32,8 @@
 // Measured (issue 5, experiments/hydrostatic/README.md): the still tank at l0 = 5 mm with the mixed
 // source, the corrected p^ gradient and the inverse-square Laplacian reads +0.1 % / std 0.9 % at
 // the probe (-1.2 % / 0.8 % under `particle`). With the density source it is harmful (the tank
-// boils harder, the a/40 dam break leads by 42 % instead of 15 %): its surface rows keep no source.
+// boils harder; the a/40 dam break's front error 42 % against 30 % under `particle`, dt_max
+// 2.5e-4): its surface rows keep no source.
 #pragma once
 
 #include <string_view>
