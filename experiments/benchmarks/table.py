@@ -57,17 +57,20 @@ def textbook_row(label, runs):
     return us
 
 
-print("\n## Textbook dam break (6,338 particles, 1,000 steps)\n")
-print("| case | threads | us/particle-step, median (runs) | CPU us/particle-step | neighbours / assembly / "
-      "solve / other % | PPE iterations | front_x at 0.2 s | solver |")
-print("|---|---|---|---|---|---|---|---|")
-t1 = textbook_row("textbook", [load(f"textbook_t1_{k}") for k in range(1, REPEATS + 1)])
-t2 = textbook_row("textbook", [load(f"textbook_t2_{k}") for k in range(1, REPEATS + 1)])
-ic = textbook_row("former default solver", [load("textbook_eigen_cg_ic")])
-if t1 and t2:
-    print(f"\n2 threads vs 1 thread: {t1 / t2:.2f}x faster (medians)")
-if t1 and ic:
-    print(f"pcg_block_mic vs eigen_cg_ic, 1 thread, same session: {ic / t1:.2f}x faster")
+textbook = {name: load(name) for name in [f"textbook_t{t}_{k}" for t in (1, 2) for k in range(1, REPEATS + 1)]
+            + ["textbook_eigen_cg_ic"]}
+if any(run is not None for run in textbook.values()):  # the part was run (BENCH_SKIP leaves it out)
+    print("\n## Textbook dam break (6,338 particles, 1,000 steps)\n")
+    print("| case | threads | us/particle-step, median (runs) | CPU us/particle-step | neighbours / assembly / "
+          "solve / other % | PPE iterations | front_x at 0.2 s | solver |")
+    print("|---|---|---|---|---|---|---|---|")
+    t1 = textbook_row("textbook", [textbook[f"textbook_t1_{k}"] for k in range(1, REPEATS + 1)])
+    t2 = textbook_row("textbook", [textbook[f"textbook_t2_{k}"] for k in range(1, REPEATS + 1)])
+    ic = textbook_row("former default solver", [textbook["textbook_eigen_cg_ic"]])
+    if t1 and t2:
+        print(f"\n2 threads vs 1 thread: {t1 / t2:.2f}x faster (medians)")
+    if t1 and ic:
+        print(f"pcg_block_mic vs eigen_cg_ic, 1 thread, same session: {ic / t1:.2f}x faster")
 
 scaling = [(n, load(f"scaling_{n}_{solver}"), solver) for n in SCALING for solver in ("gamg", "pcg")]
 if any(s for _, s, _ in scaling):
