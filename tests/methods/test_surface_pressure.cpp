@@ -109,3 +109,32 @@ TEST_CASE("a resting column's pressure vanishes at H_eff under interface and hal
     CHECK(std::abs(zero_pressure_height(cloud) - expected) < 0.25 * l0);
   }
 }
+
+TEST_CASE("interface surface: surface particles become unknowns except a solid face",
+          "[surface_pressure]") {
+  ParticleCloud<2> cloud = water_tank();
+  MpsStep step(settings_with(InterfaceSurfacePressure{}), cloud);
+  step.advance(cloud, 1e-5, 0, 0.0);
+  const std::vector<char> surface = step.surface();
+  std::vector<char> face(cloud.size(), 0);
+  std::size_t faced = cloud.size();
+  for (std::size_t i = 0; i < cloud.size() && faced == cloud.size(); ++i)
+    if (surface[i] && cloud.kind[i] == ParticleKind::fluid)
+      faced = i; // one surface particle taken as a solid face (soil_boundary.hpp)
+  REQUIRE(faced < cloud.size());
+  face[faced] = 1;
+  PpeSystem at_particles, at_interface;
+  number_ppe_unknowns(cloud, step.neighbours(), surface, face, false, at_particles);
+  number_ppe_unknowns(cloud, step.neighbours(), surface, face, true, at_interface);
+  int surface_count = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!surface[i] || cloud.kind[i] == ParticleKind::dummy)
+      continue;
+    ++surface_count;
+    CHECK(at_particles.row_of[i] == -1);
+    CHECK((at_interface.row_of[i] >= 0) == (i != faced));
+  }
+  CHECK(surface_count > 20);
+  CHECK(at_interface.particle_of.size() ==
+        at_particles.particle_of.size() + static_cast<std::size_t>(surface_count) - 1);
+}
