@@ -1,5 +1,6 @@
 #include "methods/mps_step.hpp"
 
+#include "methods/soil_solid_face.hpp"
 #include "methods/step_phase_tools.hpp"
 
 #include <fmt/format.h>
@@ -37,10 +38,10 @@ MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
   settings_.operators.neighbours.skin = 0.4 * settings_.operators.neighbours.l0;
   NeighbourParams exact = settings_.operators.neighbours;
   exact.skin = 0.0;
-  if (solid_face_ &&
-      (std::holds_alternative<CmpsGradient>(settings_.operators.gradient) ||
-       std::holds_alternative<CorrectedGradient>(settings_.operators.gradient) ||
-       std::holds_alternative<CorrectedMinimumGradient>(settings_.operators.gradient)))
+  const bool gradient_mirrors =
+      std::visit([](const auto& g) { return mirrors_solid_face<std::remove_cvref_t<decltype(g)>>; },
+                 settings_.operators.gradient);
+  if (solid_face_ && !gradient_mirrors)
     throw std::invalid_argument(
         "policies.soil_boundary = 'solid_face' needs a gradient linear in p_j - p^_i (classic or "
         "directional); the CMPS gradient also reads p^_j and the corrected ones C_i: choose "

@@ -97,8 +97,7 @@ void MpsStep::correction_phase(ParticleCloud<2>& cloud, double dt) {
       [&](const auto& g) {
         pressure_gradient(g, cloud, list_, ref_, cloud.pressure, grad_p_);
         using G = std::remove_cvref_t<decltype(g)>;
-        if constexpr (!std::is_same_v<G, CmpsGradient> && !std::is_same_v<G, CorrectedGradient> &&
-                      !std::is_same_v<G, CorrectedMinimumGradient>)
+        if constexpr (mirrors_solid_face<G>)
           if (solid_face_)
             apply_solid_face(g, cloud, list_, ref_, face_, cloud.pressure, grad_p_);
       },
