@@ -1,22 +1,25 @@
 // Cell-list neighbour search for particles of different sizes (design.md "Performance design").
 //
 // Particles are binned into size classes (diameters within a factor of 2 share a class); each class
-// has its own uniform grid with cell size equal to the largest pair radius inside the class. A
+// has its own uniform grid (size_class_grid.hpp: cells of half the class's largest pair radius). A
 // particle i scans, in the grid of class c, only the cells within pair_radius(L_i, L_max(c)), so a
 // small particle never scans cells sized for the largest grain and the cost stays O(number of true
-// neighbours). Rebuilt from scratch in O(N) every step. pair_radius(L_i, L_j) must be symmetric and
-// non-decreasing in each argument.
+// neighbours). Built from scratch in O(N) each time (the MPS step rebuilds its list only when the
+// skin is used up). pair_radius(L_i, L_j) must be symmetric and non-decreasing in each argument.
 #pragma once
 
+#include "operators/size_class_grid.hpp"
 #include "operators/vec.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <span>
 #include <stdexcept>
@@ -40,45 +43,48 @@ public:
   void for_each_neighbour(std::size_t i, F&& f) const {
     const Vec<D>& xi = position_[i];
     const double Li = diameter_[i];
-    for (const SizeClass& c : classes_) {
-      const double reach = pair_radius_(Li, c.max_diameter);
-      const double reach_squared = reach * reach * (1.0 + 1e-12);
-      std::array<long, D> lo, hi;
-      for (int k = 0; k < D; ++k) {
-        lo[k] = std::max(0L, static_cast<long>(std::floor((xi[k] - reach - c.origin[k]) / c.cell)));
-        hi[k] = std::min(c.dims[k] - 1,
-                         static_cast<long>(std::floor((xi[k] + reach - c.origin[k]) / c.cell)));
-        if (lo[k] > hi[k])
-          goto next_class;
+    for_each_candidate_run(i, [&](const Grid& c, std::uint32_t first, std::uint32_t last) {
+      for (std::uint32_t s = first; s < last; ++s) {
+        const Vec<D> r = c.point[s] - xi;
+        const double dist = std::sqrt(r.squaredNorm());
+        if (dist > 0.0 && dist < pair_radius_(Li, c.size[s]))
+          f(std::size_t{c.index[s]}, r, dist);
       }
-      {
-        std::array<long, D> cell = lo;
-        while (true) {
-          const std::size_t id = c.linear(cell);
-          for (std::size_t s = c.start[id]; s < c.start[id + 1]; ++s) {
-            const std::size_t j = c.sorted[s];
-            if (j == i)
-              continue;
-            const Vec<D> r = position_[j] - xi;
-            const double d2 = r.squaredNorm();
-            if (d2 > reach_squared)
-              continue; // cheap pre-filter: beyond the class's largest pair radius
-            const double dist = std::sqrt(d2);
-            if (dist > 0.0 && dist < pair_radius_(Li, diameter_[j]))
-              f(j, r, dist);
-          }
-          int k = 0;
-          for (; k < D; ++k) {
-            if (++cell[k] <= hi[k])
-              break;
-            cell[k] = lo[k];
-          }
-          if (k == D)
-            break;
+    });
+  }
+
+  // Appends the indices j of the neighbours of i (the same test as for_each_neighbour) to out, in
+  // scan order. Every candidate is written and the end moves on only for a neighbour, so the loop
+  // has no unpredictable branch; |r|^2 is compared with R^2 and only a candidate within 1e-12 of
+  // the radius takes the square root, which gives the same set as dist < R.
+  void append_neighbours(std::size_t i, std::vector<std::uint32_t>& out) const {
+    const Vec<D>& xi = position_[i];
+    const double Li = diameter_[i];
+    for_each_candidate_run(i, [&](const Grid& c, std::uint32_t first, std::uint32_t last) {
+      const std::size_t at = out.size();
+      out.resize(at + (last - first));
+      std::uint32_t* write = out.data() + at;
+      std::size_t kept = 0;
+      auto scan = [&](auto radius_of) {
+        for (std::uint32_t s = first; s < last; ++s) {
+          const double d2 = (c.point[s] - xi).squaredNorm();
+          const double R = radius_of(s);
+          const double R2 = R * R;
+          bool in = (d2 > 0.0) & (d2 < R2);
+          if (std::fabs(d2 - R2) < 1e-12 * R2) [[unlikely]]
+            in = std::sqrt(d2) < R;
+          write[kept] = c.index[s];
+          kept += in;
         }
+      };
+      if (c.min_diameter == c.max_diameter) { // one radius for the whole run
+        const double R = pair_radius_(Li, c.max_diameter);
+        scan([R](std::uint32_t) { return R; });
+      } else {
+        scan([&](std::uint32_t s) { return pair_radius_(Li, c.size[s]); });
       }
-    next_class:;
-    }
+      out.resize(at + kept);
+    });
   }
 
   // Builds a CSR list: offset[i]..offset[i+1] index the pairs of particle i in increasing j (a
@@ -95,14 +101,15 @@ public:
     {
       // Pass 1: only the neighbour indices (4 bytes a pair), sorted per particle, in a buffer per
       // thread, freed on return (it is not part of the resident set between searches).
+      // Sized from the previous list, so that it rarely grows (and copies) on the way.
       std::vector<std::uint32_t> mine;
+      std::vector<std::uint64_t> bits; // sort_indices' bitmap
+      mine.reserve(pairs.size() / static_cast<std::size_t>(threads) + 1024);
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t first = mine.size();
-        for_each_neighbour(i, [&](std::size_t j, const Vec<D>&, double) {
-          mine.push_back(static_cast<std::uint32_t>(j));
-        });
-        std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end());
+        append_neighbours(i, mine);
+        sort_indices(mine.data() + first, mine.data() + mine.size(), bits);
         offset[i + 1] = mine.size() - first;
       }
 #pragma omp single
@@ -128,25 +135,46 @@ public:
   }
 
 private:
-  struct SizeClass {
-    double max_diameter = 0.0;
-    double cell = 0.0;
-    Vec<D> origin;
-    std::array<long, D> dims{};
-    std::vector<std::size_t> start;  // cell -> first index into sorted
-    std::vector<std::size_t> sorted; // particle indices ordered by cell, then by index
-    std::size_t linear(const std::array<long, D>& cell_index) const {
-      std::size_t id = 0;
-      for (int k = D - 1; k >= 0; --k)
-        id = id * dims[k] + cell_index[k];
-      return id;
+  using Grid = SizeClassGrid<D>;
+
+  // Sorts distinct indices in place. The neighbours of a particle mostly span a short range of
+  // indices (its lattice rows), so they are set as bits of a bitmap of that range and read back in
+  // order, in O(count + range / 64) instead of a comparison sort's O(count log count) moves; a
+  // range longer than 2^14 (neighbours numbered far apart) takes std::sort.
+  static void sort_indices(std::uint32_t* begin, std::uint32_t* end,
+                           std::vector<std::uint64_t>& bits) {
+    if (end - begin < 2)
+      return;
+    const auto [lo, hi] = std::minmax_element(begin, end);
+    const std::uint32_t low = *lo, range = *hi - *lo + 1;
+    if (range > (1u << 14)) {
+      std::sort(begin, end);
+      return;
     }
-  };
+    bits.assign((range + 63) / 64, 0);
+    for (const std::uint32_t* j = begin; j != end; ++j)
+      bits[(*j - low) / 64] |= std::uint64_t{1} << ((*j - low) % 64);
+    std::uint32_t* out = begin;
+    for (std::size_t w = 0; w < bits.size(); ++w)
+      for (std::uint64_t word = bits[w]; word != 0; word &= word - 1)
+        *out++ = low + static_cast<std::uint32_t>(64 * w + std::countr_zero(word));
+  }
+
+  // Calls g(grid, first, last) for each run of members of each size class that can lie within the
+  // pair radius of particle i (the reach to the class's largest member).
+  template <class G>
+  void for_each_candidate_run(std::size_t i, G&& g) const {
+    for (const Grid& c : classes_)
+      c.for_each_run(position_[i], pair_radius_(diameter_[i], c.max_diameter),
+                     [&](std::uint32_t first, std::uint32_t last) { g(c, first, last); });
+  }
 
   void build_classes() {
     const std::size_t n = position_.size();
     if (n == 0)
       return;
+    if (n > std::numeric_limits<std::uint32_t>::max())
+      throw std::invalid_argument("neighbour search: more than 2^32 - 1 particles");
     // The distinct diameters, sorted (a cloud has a few; all n of them sorted if not).
     std::vector<double> sizes;
     for (std::size_t i = 0; i < n && sizes.size() <= 64; ++i)
@@ -161,64 +189,23 @@ private:
     for (double L : sizes)
       if (L > 2.0 * lower.back())
         lower.push_back(L);
-    std::vector<std::vector<std::size_t>> members(lower.size());
+    std::vector<std::vector<std::uint32_t>> members(lower.size());
     for (std::size_t i = 0; i < n; ++i) {
       const auto c = std::upper_bound(lower.begin(), lower.end(), diameter_[i]) - lower.begin() - 1;
-      members[c].push_back(i);
+      members[c].push_back(static_cast<std::uint32_t>(i));
     }
-    for (auto& m : members) {
-      SizeClass c;
-      Vec<D> lo = position_[m.front()], hi = lo;
-      for (std::size_t i : m) {
-        c.max_diameter = std::max(c.max_diameter, diameter_[i]);
-        lo = lo.cwiseMin(position_[i]);
-        hi = hi.cwiseMax(position_[i]);
-      }
-      if (!lo.allFinite() || !hi.allFinite())
-        throw std::invalid_argument("neighbour search: non-finite particle position");
-      c.cell = pair_radius_(c.max_diameter, c.max_diameter);
-      if (!(c.cell > 0.0))
-        throw std::invalid_argument("neighbour search: pair radius must be positive");
-      // A cloud spread far apart (an escaped particle) must not make a huge dense grid: coarsen the
-      // cells.
-      auto cells_for = [&](double h) {
-        double total = 1.0;
-        for (int k = 0; k < D; ++k)
-          total *= std::floor((hi[k] - lo[k]) / h) + 1.0;
-        return total;
-      };
-      const double cap = 4.0 * static_cast<double>(m.size()) + 1024.0;
-      while (cells_for(c.cell) > cap)
-        c.cell *= 2.0;
-      c.origin = lo;
-      std::size_t total = 1;
-      for (int k = 0; k < D; ++k) {
-        c.dims[k] = static_cast<long>(std::floor((hi[k] - lo[k]) / c.cell)) + 1;
-        total *= static_cast<std::size_t>(c.dims[k]);
-      }
-      std::vector<std::size_t> cell_of(m.size());
-      c.start.assign(total + 1, 0);
-      for (std::size_t s = 0; s < m.size(); ++s) {
-        std::array<long, D> idx;
-        for (int k = 0; k < D; ++k)
-          idx[k] = std::min(c.dims[k] - 1,
-                            static_cast<long>(std::floor((position_[m[s]][k] - lo[k]) / c.cell)));
-        cell_of[s] = c.linear(idx);
-        ++c.start[cell_of[s] + 1];
-      }
-      std::partial_sum(c.start.begin(), c.start.end(), c.start.begin());
-      c.sorted.resize(m.size());
-      std::vector<std::size_t> fill(c.start.begin(), c.start.end() - 1);
-      for (std::size_t s = 0; s < m.size(); ++s)
-        c.sorted[fill[cell_of[s]]++] = m[s];
-      classes_.push_back(std::move(c));
+    for (const auto& m : members) {
+      double largest = 0.0;
+      for (std::uint32_t i : m)
+        largest = std::max(largest, diameter_[i]);
+      classes_.emplace_back(position_, diameter_, m, pair_radius_(largest, largest));
     }
   }
 
   std::span<const Vec<D>> position_;
   std::span<const double> diameter_;
   PairRadius pair_radius_;
-  std::vector<SizeClass> classes_;
+  std::vector<Grid> classes_;
 };
 
 } // namespace mpslab

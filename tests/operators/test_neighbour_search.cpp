@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <numeric>
 #include <random>
 #include <set>
 #include <utility>
@@ -95,6 +97,58 @@ TEMPLATE_TEST_CASE("neighbour search equals brute force", "[neighbours]", Unifor
   SECTION("3D ratio 10") {
     check_against_brute_force<TestType>(random_cloud<3>(600, 0.01, 10.0, 0.02, 7, true), p);
   }
+}
+
+TEST_CASE("pairs at exactly the radius are left out (squared-distance test)", "[neighbours]") {
+  // Integer lattice, l0 = 1, R = 3: distances 3 and sqrt(9) are exact, and must be excluded as
+  // dist < R excludes them; sqrt(8) < 3 stays.
+  ParticleCloud<2> cloud;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 30; ++x)
+      cloud.add(ParticleKind::fluid, 1.0, 1000.0, Vec<2>(x, y));
+  check_against_brute_force<UniformRadius>(cloud, NeighbourParams{2.1, 3.0, 1.0});
+}
+
+TEST_CASE("pairs come in increasing j whether neighbours are numbered close or far apart",
+          "[neighbours]") {
+  // 150 x 150 lattice: numbered row by row, a particle's neighbours span a few hundred indices;
+  // shuffled, they span up to the whole cloud (past the bitmap sort's 2^14 range).
+  const int side = 150;
+  std::vector<int> label(side * side);
+  std::iota(label.begin(), label.end(), 0);
+  std::shuffle(label.begin(), label.end(), std::mt19937(5));
+  ParticleCloud<2> in_rows, shuffled;
+  std::vector<Vec<2>> at(label.size());
+  for (int k = 0; k < side * side; ++k)
+    at[label[k]] = Vec<2>(0.01 * (k % side), 0.01 * (k / side));
+  for (int k = 0; k < side * side; ++k) {
+    in_rows.add(ParticleKind::fluid, 0.01, 1000.0, Vec<2>(0.01 * (k % side), 0.01 * (k / side)));
+    shuffled.add(ParticleKind::fluid, 0.01, 1000.0, at[k]);
+  }
+  const NeighbourParams p{2.1, 3.1, 0.01};
+  NeighbourList<2> a, b;
+  build_neighbour_list<UniformRadius, NoWeightScaling>(in_rows, p, a);
+  build_neighbour_list<UniformRadius, NoWeightScaling>(shuffled, p, b);
+  REQUIRE(a.pairs.size() == b.pairs.size());
+  bool increasing = true, same = true;
+  for (int k = 0; k < side * side; ++k) {
+    std::set<int> from_a, from_b;
+    for (const NeighbourList<2>* list : {&a, &b}) {
+      const int i = list == &a ? k : label[k];
+      int last = -1;
+      for (const auto& pair : list->of(i)) {
+        increasing = increasing && pair.j > last;
+        last = pair.j;
+        if (list == &a)
+          from_a.insert(label[pair.j]);
+        else
+          from_b.insert(pair.j);
+      }
+    }
+    same = same && from_a == from_b;
+  }
+  CHECK(increasing);
+  CHECK(same);
 }
 
 TEST_CASE("stored weights follow the radius and weight policies", "[neighbours]") {
