@@ -28,8 +28,12 @@ namespace mpslab {
 class BlockIncompleteCholesky {
 public:
   // Factorises A (CSR, columns in any order, a stored diagonal in every row). Throws
-  // std::runtime_error on a non-positive diagonal; a pivot driven to (near) zero by the
-  // modification falls back to a_ii.
+  // std::runtime_error on a non-positive or missing diagonal; a pivot driven to (near) zero by the
+  // modification falls back to a_ii. When A is already in the sweep order (the partition's rows
+  // contiguous and every row split at its diagonal: the columns before it, the diagonal, the
+  // columns after it, as the PPE assembly's sorted rows and permute_symmetrically leave them) the
+  // factor reads A's own arrays, which must then outlive the solves; otherwise it keeps a copy of A
+  // in the sweep order, each row sorted.
   void factorise(const SparseMatrix& A, int blocks, double omega);
   // The same on a given partition of the rows (level_set_partition.hpp).
   void factorise(const SparseMatrix& A, const RowPartition& partition, double omega);
@@ -44,21 +48,31 @@ public:
   const RowPartition& partition() const { return partition_; }
 
 private:
-  // Sweeps over rows[lo .. hi) of the partition: (D + L) w = r, (D + L^T) z = D w, and r . z.
+  // Sweeps over rows[lo .. hi) of the partition: (D + L) w = r, then (D + L^T) z = D w row by row
+  // (z_i = w_i - (1 / d_i) sum_{k later} a_ik z_k: a gather, like the forward sweep), and r . z.
   void forward(int lo, int hi, const double* r, double* z) const;
   void backward(int lo, int hi, double* z) const;
   double dot(int lo, int hi, const double* r, const double* z) const;
   // The pivots 1 / d_i of rows[lo .. hi); returns a row with a non-positive diagonal, or -1.
   int pivots(int lo, int hi, double omega);
 
+  // Copies A into own_* in the sweep order, each row sorted by sweep position.
+  void copy_in_sweep_order(const SparseMatrix& A);
+
   RowPartition partition_;
   std::vector<int> position_; // row -> position in the sweep order partition_.rows
-  // CSR by position in the sweep order: the entries of A whose column comes earlier in that order
-  std::vector<int> lower_start_;
-  std::vector<int> lower_column_;
-  std::vector<double> lower_value_;      // a_ik
+  // A in the sweep order, CSR indexed by position: row rows[at] has the entries start_[at] ..
+  // start_[at + 1] (columns: rows of A), the diagonal at diagonal_at_[at], the lower part L_A
+  // (columns earlier in the sweep order) before it, the upper part L_A^T after it. A's own arrays,
+  // or own_*.
+  const int* start_ = nullptr;
+  const int* column_ = nullptr;
+  const double* value_ = nullptr;
+  std::vector<int> diagonal_at_;
+  std::vector<int> own_start_, own_column_;
+  std::vector<double> own_value_;
   std::vector<double> inverse_diagonal_; // 1 / d_i
-  std::vector<double> diagonal_, upper_; // a_ii and u_i (set-up only; kept to reuse the memory)
+  std::vector<double> upper_;            // u_i (set-up only; kept to reuse the memory)
   mutable std::vector<double> partial_;
 };
 

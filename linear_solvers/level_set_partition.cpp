@@ -134,9 +134,29 @@ void permute_symmetrically(const SparseMatrix& A, const std::vector<int>& rows, 
     for (int at = 0; at < n; ++at) {
       const int i = rows[at];
       int q = start[at];
-      for (int p = outer[i]; p < outer[i + 1]; ++p, ++q) {
-        inner[q] = position[column[p]];
-        entry[q] = value[p];
+      // The entries before `at` in the new order, then the diagonal, then the entries after it,
+      // each in A's entry order: one pass writes the first kind forward from the row's start and
+      // the others backward from its end (no branch), then that tail is reversed and the diagonal
+      // moved to its front.
+      const int end = start[at + 1];
+      int low = q, high = end;
+      for (int p = outer[i]; p < outer[i + 1]; ++p) {
+        const int k = position[column[p]];
+        const bool before = k < at;
+        const int to = before ? low : high - 1;
+        inner[to] = k;
+        entry[to] = value[p];
+        low += before;
+        high -= !before;
+      }
+      std::reverse(inner + low, inner + end);
+      std::reverse(entry + low, entry + end);
+      int d = low;
+      while (d < end && inner[d] != at)
+        ++d;
+      if (d < end) {
+        std::rotate(inner + low, inner + d, inner + d + 1);
+        std::rotate(entry + low, entry + d, entry + d + 1);
       }
     }
   }

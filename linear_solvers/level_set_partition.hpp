@@ -35,11 +35,12 @@ struct RowPartition {
 void partition_by_level_sets(const SparseMatrix& A, int parts, RowPartition& partition);
 
 // B = P A P^T in the sweep order `rows` (a permutation of 0 .. n-1): row `at` of B is row rows[at]
-// of A, with column k of A moved to the position of k in `rows`. Each row keeps A's entry order
-// (its columns are then not sorted: B is for raw CSR loops, not for Eigen's own operations), so a
-// row of B times a vector sums the same products in the same order as the row of A. O(nnz),
-// OpenMP-parallel over rows. In that order the parts are contiguous ranges of rows, so a solver
-// that works on B gives each thread one block of memory for every vector and the matrix.
+// of A, with column k of A moved to the position of k in `rows`. Each row of B lists the columns
+// before `at` first, then the diagonal, then the columns after it, each group in A's entry order
+// (B is then split at its diagonal, as block_incomplete_cholesky.hpp reads it in place; a row of
+// A with increasing columns stays nearly increasing). O(nnz), OpenMP-parallel over rows. In that
+// order the parts are contiguous ranges of rows, so a solver that works on B gives each thread one
+// block of memory for every vector and the matrix.
 void permute_symmetrically(const SparseMatrix& A, const std::vector<int>& rows, SparseMatrix& B);
 
 // The partition of B above: the same part sizes, rows in index order.

@@ -18,6 +18,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mpslab {
@@ -76,5 +77,14 @@ double matrix_asymmetry(const SparseMatrix& A);
 
 // ||b - A x||_2 / ||b||_2, with the convention 0 for b = 0 and x = 0 (and ||Ax|| otherwise).
 double relative_residual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
+
+// Sorts one CSR row by column (insertion sort: rows are short, and mostly sorted already).
+inline void sort_row(int* column, double* value, int count) {
+  for (int k = 1; k < count; ++k)
+    for (int m = k; m > 0 && column[m - 1] > column[m]; --m) {
+      std::swap(column[m - 1], column[m]);
+      std::swap(value[m - 1], value[m]);
+    }
+}
 
 } // namespace mpslab

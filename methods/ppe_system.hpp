@@ -53,15 +53,6 @@ void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& 
                          std::span<const char> surface, std::span<const char> face,
                          bool surface_unknowns, PpeSystem& system);
 
-// Sorts one CSR row by column (insertion sort: rows are short).
-inline void sort_row(int* column, double* value, int count) {
-  for (int k = 1; k < count; ++k)
-    for (int m = k; m > 0 && column[m - 1] > column[m]; --m) {
-      std::swap(column[m - 1], column[m]);
-      std::swap(value[m - 1], value[m]);
-    }
-}
-
 // Fills A and b. weight(pair) gives a_ij, source(i, at_reference) s_i (with n_i = n0_i when
 // at_reference), diagonal the alpha / dt^2 term, factor(i, j) the pair density factor, face the
 // solid faces (or empty), interface the particles whose row is the interface condition (or empty:

@@ -91,7 +91,7 @@ TEST_CASE("block DIC on 2 and 3 blocks is the serial DIC of the permuted matrix"
     CHECK(z[rows[at]] == Approx(z_permuted[at]).epsilon(1e-12).margin(1e-14));
 }
 
-TEST_CASE("permute_symmetrically gives P A P^T with each row in the entry order of A",
+TEST_CASE("permute_symmetrically gives P A P^T with each row split at its diagonal",
           "[linear_solvers]") {
   const auto system = make_ppe_test_matrix(PpeKind::emps, 30, 24, 2);
   const SparseMatrix& A = system.A;
@@ -104,12 +104,29 @@ TEST_CASE("permute_symmetrically gives P A P^T with each row in the entry order 
   std::vector<int> position(static_cast<std::size_t>(n));
   for (int at = 0; at < n; ++at)
     position[partition.rows[at]] = at;
+  const int* outer = B.outerIndexPtr();
+  const int* inner = B.innerIndexPtr();
+  // Each row: the columns before its own position, the diagonal, the columns after it.
+  bool split = true;
+  for (int at = 0; at < n; ++at) {
+    int side = -1;
+    for (int q = outer[at]; q < outer[at + 1]; ++q) {
+      const int now = inner[q] < at ? -1 : (inner[q] == at ? 0 : 1);
+      split = split && now >= side && !(now == 0 && side == 0);
+      side = now;
+    }
+    split = split && side >= 0; // the diagonal is stored
+  }
+  CHECK(split);
   for (int i = 0; i < n; ++i) {
-    int q = B.outerIndexPtr()[position[i]];
-    REQUIRE(B.outerIndexPtr()[position[i] + 1] - q ==
+    REQUIRE(outer[position[i] + 1] - outer[position[i]] ==
             A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i]);
-    for (SparseMatrix::InnerIterator it(A, i); it; ++it, ++q) {
-      CHECK(B.innerIndexPtr()[q] == position[it.col()]);
+    for (SparseMatrix::InnerIterator it(A, i); it; ++it) {
+      // B's rows are not sorted (coeff() would binary-search): look along the row.
+      int q = outer[position[i]];
+      while (q < outer[position[i] + 1] && inner[q] != position[it.col()])
+        ++q;
+      REQUIRE(q < outer[position[i] + 1]);
       CHECK(B.valuePtr()[q] == it.value());
     }
   }
