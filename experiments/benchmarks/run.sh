@@ -2,7 +2,7 @@
 # Performance benchmarks of issue 9, printed as one table (README "Performance").
 #
 #   experiments/benchmarks/run.sh BUILD_DIR [OUT_DIR]      (OUT_DIR default /tmp/mpslab_bench)
-#   BENCH_REPEATS=3 BENCH_SCALING="1e4 1e5 1e6" BENCH_SKIP="textbook scaling sizes" \
+#   BENCH_REPEATS=3 BENCH_SCALING="1e4 1e5 1e6" BENCH_SKIP="textbook scaling sizes solver" \
 #     experiments/benchmarks/run.sh build        (BENCH_SKIP: parts to leave out)
 #   BENCH_SIZES_REPEATS=5 BENCH_SIZES_SOLVER=pcg_symmetrised_mic BENCH_SIZES_FORMER_SOLVER=eigen_bicgstab_ilut
 #
@@ -18,6 +18,8 @@
 #    first 0.05 s after the release (the front has not reached the pile yet), BENCH_SIZES_REPEATS (default 5)
 #    interleaved runs: median us per particle-step, the phase split, PPE iterations and unknowns per particle, the
 #    ratio to the uniform cloud; then one run each with BENCH_SIZES_FORMER_SOLVER (default eigen_bicgstab_ilut).
+# 4. Solver phases: bench_solver_phases (partition, permutation, DIC set-up, one preconditioner
+#    application, the whole CG) on the textbook case's PPE system dumped at 0.15 s, 1 and 2 threads.
 # Always quote the load average printed at the top: on a shared machine every figure is an upper bound.
 set -euo pipefail
 
@@ -107,5 +109,24 @@ if [[ $SKIP != *sizes* ]]; then
   done
 fi
 
+if [[ $SKIP != *solver* ]]; then
+  # The phases of pcg_block_mic on the textbook case's PPE system at 0.15 s, 1 and 2 threads.
+  run solver_dump 1 "$TEXTBOOK" --set solver.dump_time=0.15 --set time.end=0.1502
+  for t in 1 2; do
+    OMP_NUM_THREADS=$t MPSLAB_PPE_A="$OUT/solver_dump/ppe_A.mtx" MPSLAB_PPE_B="$OUT/solver_dump/ppe_b.mtx" \
+      nice "$(dirname "$MPSLAB")/benchmarks/bench_solver_phases" --benchmark_repetitions=5 \
+      --benchmark_report_aggregates_only=true >"$OUT/solver_phases_t$t.txt" 2>&1 ||
+      echo "# bench_solver_phases failed (see $OUT/solver_phases_t$t.txt)"
+  done
+fi
+
 echo "# load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 BENCH_SIZES_REPEATS=$SIZES_REPEATS $PY "$ROOT/experiments/benchmarks/table.py" "$OUT" "$REPEATS" "$SCALING"
+if [[ $SKIP != *solver* ]]; then
+  echo
+  echo "## pcg_block_mic phases on the textbook PPE system at 0.15 s (bench_solver_phases, medians of 5)"
+  for t in 1 2; do
+    echo "threads $t:"
+    grep median "$OUT/solver_phases_t$t.txt" | awk '{print "  " $1, $2, $3}' | sed 's|/real_time_median||'
+  done
+fi
