@@ -5,7 +5,7 @@
 // order (index, position, diameter side by side), so the cells of one row of the grid hold one
 // contiguous run of members. A query point x with reach R scans, row by row (a row: all coordinates
 // but the first fixed), only the cells of that row that the circle (sphere) |y - x| < R touches:
-// about (pi + 2 pi h / R) R^2 of area in 2D against 9 R^2 for the 3 x 3 cells of side R.
+// in 2D about pi R^2 + 4 R h + h^2 (about 5 R^2) of area against 9 R^2 for 3 x 3 cells of side R.
 #pragma once
 
 #include "operators/vec.hpp"
