@@ -30,9 +30,12 @@ ParticleCloud<D> random_cloud(std::size_t n, double small, double ratio, double 
     Vec<D> x = Vec<D>::Zero();
     for (int k = 0; k < D; ++k) {
       x[k] = u(rng) * box;
-      // Snap some coordinates onto multiples of the radius (cell borders of the uniform grid).
+      // Snap some coordinates onto cell borders of the uniform grid (cells of half the search
+      // radius 3.1 small), and some onto multiples of re_n.
       if (on_cell_borders && i % 3 == 0)
         x[k] = std::round(x[k] / (2.1 * small)) * 2.1 * small;
+      if (on_cell_borders && i % 3 == 1)
+        x[k] = std::round(x[k] / (1.55 * small)) * 1.55 * small;
     }
     const double L = u(rng) < large_fraction ? small * ratio : small;
     cloud.add(ParticleKind::fluid, L, 1000.0, x);
