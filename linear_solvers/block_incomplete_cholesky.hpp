@@ -27,6 +27,14 @@ namespace mpslab {
 
 class BlockIncompleteCholesky {
 public:
+  // Not copyable: the factor may point into its own copy of A (a copy would point into the
+  // original's); moving keeps the vectors' buffers, so it is safe.
+  BlockIncompleteCholesky() = default;
+  BlockIncompleteCholesky(const BlockIncompleteCholesky&) = delete;
+  BlockIncompleteCholesky& operator=(const BlockIncompleteCholesky&) = delete;
+  BlockIncompleteCholesky(BlockIncompleteCholesky&&) = default;
+  BlockIncompleteCholesky& operator=(BlockIncompleteCholesky&&) = default;
+
   // Factorises A (CSR, columns in any order, a stored diagonal in every row). Throws
   // std::runtime_error on a non-positive or missing diagonal; a pivot driven to (near) zero by the
   // modification falls back to a_ii. When A is already in the sweep order (the partition's rows

@@ -62,31 +62,35 @@ const Prepared* system_or_skip(benchmark::State& state) {
   return &*prepared;
 }
 
+constexpr double relaxation = 0.95; // pcg_block_mic's omega
+
 void partition(benchmark::State& state) {
   const Prepared* p = system_or_skip(state);
+  if (!p)
+    return;
   RowPartition out;
   for (auto _ : state)
-    if (p)
-      partition_by_level_sets(p->A, omp_get_max_threads(), out);
+    partition_by_level_sets(p->A, omp_get_max_threads(), out);
 }
 
 void permute(benchmark::State& state) {
   const Prepared* p = system_or_skip(state);
+  if (!p)
+    return;
   RowPartition level_sets;
-  if (p)
-    partition_by_level_sets(p->A, omp_get_max_threads(), level_sets);
+  partition_by_level_sets(p->A, omp_get_max_threads(), level_sets);
   SparseMatrix B;
   for (auto _ : state)
-    if (p)
-      permute_symmetrically(p->A, level_sets.rows, B);
+    permute_symmetrically(p->A, level_sets.rows, B);
 }
 
 void factorise(benchmark::State& state) {
   const Prepared* p = system_or_skip(state);
+  if (!p)
+    return;
   BlockIncompleteCholesky M;
   for (auto _ : state)
-    if (p)
-      M.factorise(p->solved(), p->partition, 0.95);
+    M.factorise(p->solved(), p->partition, relaxation);
 }
 
 void apply(benchmark::State& state) {
@@ -94,7 +98,7 @@ void apply(benchmark::State& state) {
   if (!p)
     return;
   BlockIncompleteCholesky M;
-  M.factorise(p->solved(), p->partition, 0.95);
+  M.factorise(p->solved(), p->partition, relaxation);
   Eigen::VectorXd z(p->b.size());
   for (auto _ : state)
     benchmark::DoNotOptimize(M.apply(p->b.data(), z.data()));
@@ -105,7 +109,7 @@ void cg(benchmark::State& state) {
   if (!p)
     return;
   BlockIncompleteCholesky M;
-  M.factorise(p->solved(), p->partition, 0.95);
+  M.factorise(p->solved(), p->partition, relaxation);
   const Eigen::Index n = p->b.size();
   Eigen::VectorXd x(n), r(n), z(n), d(n), q(n);
   int iterations = 0;
