@@ -1,5 +1,6 @@
 // Block-parallel modified DIC: see block_incomplete_cholesky.hpp for the formulas.
 #include "linear_solvers/block_incomplete_cholesky.hpp"
+#include "linear_solvers/row_range_partition.hpp"
 
 #include <omp.h>
 
@@ -12,76 +13,57 @@ namespace mpslab {
 
 void BlockIncompleteCholesky::factorise(const SparseMatrix& A, int blocks, double omega) {
   RowPartition partition;
-  partition_by_level_sets(A, blocks, partition);
+  partition_for_sweeps(A, blocks, partition);
   factorise(A, partition, omega);
 }
 
 void BlockIncompleteCholesky::factorise(const SparseMatrix& A, const RowPartition& partition,
                                         double omega) {
   const int n = static_cast<int>(A.rows());
-  const int* outer = A.outerIndexPtr();
-  const int* column = A.innerIndexPtr();
   partition_ = partition;
   const int* rows = partition_.rows.data();
-  const int nb = partition_.parts();
-  position_.resize(static_cast<std::size_t>(n));
-  diagonal_at_.assign(static_cast<std::size_t>(n), -1);
-  upper_.assign(static_cast<std::size_t>(n), 0.0);
+  diagonal_at_.resize(static_cast<std::size_t>(n));
+  upper_.resize(static_cast<std::size_t>(n));
   inverse_diagonal_.resize(static_cast<std::size_t>(n));
-  std::vector<int> bad(static_cast<std::size_t>(nb) + 1, -1); // a non-positive diagonal, per part
-  int out_of_order = 0;                                       // rows not already in the sweep order
-#pragma omp parallel num_threads(nb)
-  {
-#pragma omp for schedule(static) reduction(+ : out_of_order)
-    for (int at = 0; at < n; ++at) {
-      position_[rows[at]] = at;
-      // In the sweep order: row `at` is row at of A, split at its diagonal (the columns before
-      // it, then the diagonal, then the columns after it).
-      bool in_order = rows[at] == at && A.isCompressed();
-      int side = -1; // -1 before the diagonal, 0 at it, 1 after it
-      for (int p = outer[at]; p < outer[at + 1] && in_order; ++p) {
-        const int now = column[p] < at ? -1 : (column[p] == at ? 0 : 1);
-        in_order = now >= side && !(now == 0 && side == 0);
-        side = now;
-      }
-      out_of_order += !in_order;
-    }
-#pragma omp single
-    {
-      if (out_of_order == 0) {
-        start_ = outer;
-        column_ = column;
-        value_ = A.valuePtr();
-        own_start_ = {};
-        own_column_ = {};
-        own_value_ = {};
-      } else {
-        copy_in_sweep_order(A);
-      }
-    }
-    // The diagonal's place and u_k, the sum of the upper part.
-#pragma omp for schedule(static)
-    for (int at = 0; at < n; ++at) {
-      const int i = rows[at];
-      for (int p = start_[at]; p < start_[at + 1]; ++p) {
-        if (column_[p] == i)
-          diagonal_at_[at] = p;
-        else if (position_[column_[p]] > at)
-          upper_[i] += value_[p];
-      }
-    }
-    // The pivots: the interiors in parallel, then the separator.
-#pragma omp for schedule(static, 1)
-    for (int b = 0; b < nb; ++b)
-      bad[b] = pivots(partition_.part_start[b], partition_.part_start[b + 1], omega);
+  // In place when the sweep order is the row order and A is compressed; each row's split at its
+  // diagonal is then checked on the way (a row that is not split sends A to the copy).
+  bool in_place = A.isCompressed();
+  for (int at = 0; at < n && in_place; ++at)
+    in_place = rows[at] == at;
+  if (in_place) {
+    start_ = A.outerIndexPtr();
+    column_ = A.innerIndexPtr();
+    value_ = A.valuePtr();
+    own_start_ = {};
+    own_column_ = {};
+    own_value_ = {};
+    if (all_pivots(omega, true))
+      return;
   }
-  bad[nb] = pivots(partition_.part_start[nb], n, omega);
-  for (int row : bad)
-    if (row >= 0)
+  position_.resize(static_cast<std::size_t>(n));
+  for (int at = 0; at < n; ++at)
+    position_[rows[at]] = at;
+  copy_in_sweep_order(A);
+  all_pivots(omega, false);
+}
+
+bool BlockIncompleteCholesky::all_pivots(double omega, bool check_split) {
+  // The interiors in parallel, then the separator (coupled to all of them).
+  const int nb = partition_.parts();
+  const int n = static_cast<int>(partition_.rows.size());
+  std::vector<int> status(static_cast<std::size_t>(nb) + 1, split_rows);
+#pragma omp parallel for num_threads(nb) schedule(static, 1)
+  for (int b = 0; b < nb; ++b)
+    status[b] = pivots(partition_.part_start[b], partition_.part_start[b + 1], omega, check_split);
+  if (std::all_of(status.begin(), status.end() - 1, [](int s) { return s == split_rows; }))
+    status[nb] = pivots(partition_.part_start[nb], n, omega, check_split);
+  for (int s : status)
+    if (s >= 0)
       throw std::runtime_error(
           "block incomplete Cholesky: non-positive or missing diagonal in row " +
-          std::to_string(row));
+          std::to_string(s));
   partial_.assign(static_cast<std::size_t>(nb) + 1, 0.0);
+  return std::all_of(status.begin(), status.end(), [](int s) { return s == split_rows; });
 }
 
 void BlockIncompleteCholesky::copy_in_sweep_order(const SparseMatrix& A) {
@@ -114,24 +96,40 @@ void BlockIncompleteCholesky::copy_in_sweep_order(const SparseMatrix& A) {
   value_ = own_value_.data();
 }
 
-int BlockIncompleteCholesky::pivots(int lo, int hi, double omega) {
+int BlockIncompleteCholesky::pivots(int lo, int hi, double omega, bool check_split) {
   for (int at = lo; at < hi; ++at) {
     const int i = partition_.rows[at];
-    const int diagonal = diagonal_at_[at];
-    const double a_ii = diagonal < 0 ? 0.0 : value_[diagonal];
+    const int end = start_[at + 1];
+    // The lower part, up to the diagonal:
+    //   d_i = a_ii - sum_k (a_ik / d_k) (a_ik + omega (u_k - a_ik)).
+    double sum = 0.0;
+    int p = start_[at];
+    for (; p < end && column_[p] != i; ++p) {
+      const int k = column_[p];
+      if (check_split && k > at)
+        return not_split;
+      const double a_ik = value_[p];
+      sum += a_ik * inverse_diagonal_[k] * (a_ik + omega * (upper_[k] - a_ik));
+    }
+    if (p == end)
+      return i; // no diagonal
+    diagonal_at_[at] = p;
+    const double a_ii = value_[p];
     if (!(a_ii > 0.0))
       return i;
-    double d = a_ii;
-    for (int p = start_[at]; p < diagonal; ++p) {
-      const int k = column_[p];
-      const double a_ik = value_[p];
-      d -= a_ik * inverse_diagonal_[k] * (a_ik + omega * (upper_[k] - a_ik));
+    double u = 0.0; // u_i, the sum of the upper part
+    for (++p; p < end; ++p) {
+      if (check_split && column_[p] < at)
+        return not_split;
+      u += value_[p];
     }
+    upper_[i] = u;
+    double d = a_ii - sum;
     if (!(d > 1e-3 * a_ii))
       d = a_ii;
     inverse_diagonal_[i] = 1.0 / d;
   }
-  return -1;
+  return split_rows;
 }
 
 void BlockIncompleteCholesky::forward(int lo, int hi, const double* r, double* z) const {

@@ -7,15 +7,16 @@
 //
 // i.e. only the pivots are computed: omega = 0 makes diag(M) = diag(A) (DIC(0)), omega = 1 makes
 // the row sums of M equal those of A (the modified variant), which keeps the Poisson-like PPE's
-// smooth error modes. The set-up is one pass over the lower triangle, O(nnz).
+// smooth error modes. The set-up is one pass over the rows, O(nnz).
 //
 // Parallel sweeps without dropping couplings: the rows are split into `blocks` parts (one per
-// OpenMP thread) by breadth-first level sets of the matrix graph plus a separator
-// (level_set_partition.hpp), and "k < i" above means "earlier in the sweep order" (the interiors of
-// the parts, then the separator, each in increasing row). The interiors are not coupled to one
-// another, so the triangular sweeps run over them in parallel and only the separator (a few
-// percent of the rows) runs on one thread; M is the DIC of the symmetrically permuted A, and the
-// result depends only on the number of blocks. One block is the factorisation in the row order.
+// OpenMP thread) plus a separator, by ranges of rows or by breadth-first level sets of the matrix
+// graph (row_range_partition.hpp, level_set_partition.hpp), and "k < i" above means "earlier in
+// the sweep order" (the interiors of the parts, then the separator, each in increasing row). The
+// interiors are not coupled to one another, so the triangular sweeps run over them in parallel and
+// only the separator (a few percent of the rows) runs on one thread; M is the DIC of the
+// symmetrically permuted A, and the result depends only on the number of blocks. One block is the
+// factorisation in the row order.
 #pragma once
 
 #include "linear_solvers/level_set_partition.hpp"
@@ -43,7 +44,7 @@ public:
   // factor reads A's own arrays, which must then outlive the solves; otherwise it keeps a copy of A
   // in the sweep order, each row sorted.
   void factorise(const SparseMatrix& A, int blocks, double omega);
-  // The same on a given partition of the rows (level_set_partition.hpp).
+  // The same on a given partition of the rows (row_range_partition.hpp, level_set_partition.hpp).
   void factorise(const SparseMatrix& A, const RowPartition& partition, double omega);
 
   // z = M^{-1} r, block by block in parallel; returns r . z (summed in block order).
@@ -61,14 +62,21 @@ private:
   void forward(int lo, int hi, const double* r, double* z) const;
   void backward(int lo, int hi, double* z) const;
   double dot(int lo, int hi, const double* r, const double* z) const;
-  // The pivots 1 / d_i of rows[lo .. hi); returns a row with a non-positive diagonal, or -1.
-  int pivots(int lo, int hi, double omega);
+  // The pivots 1 / d_i of rows[lo .. hi), each row's diagonal place and u_i, in one pass over the
+  // rows (the lower part before the diagonal, the upper part after it); returns split_rows, a row
+  // with a non-positive or missing diagonal, or (check_split: sweep order = row order) not_split
+  // for a row with a column on the wrong side of its diagonal.
+  static constexpr int split_rows = -1, not_split = -2;
+  int pivots(int lo, int hi, double omega, bool check_split);
+  // pivots over the interiors in parallel, then the separator; throws on a bad diagonal; false
+  // when a row was not split.
+  bool all_pivots(double omega, bool check_split);
 
   // Copies A into own_* in the sweep order, each row sorted by sweep position.
   void copy_in_sweep_order(const SparseMatrix& A);
 
   RowPartition partition_;
-  std::vector<int> position_; // row -> position in the sweep order partition_.rows
+  std::vector<int> position_; // row -> position in the sweep order partition_.rows (copy only)
   // A in the sweep order, CSR indexed by position: row rows[at] has the entries start_[at] ..
   // start_[at + 1] (columns: rows of A), the diagonal at diagonal_at_[at], the lower part L_A
   // (columns earlier in the sweep order) before it, the upper part L_A^T after it. A's own arrays,

@@ -1,8 +1,8 @@
 // mpslab's own preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003, alg. 9.1)
 // for the symmetric positive definite classic PPE, with the block-parallel modified diagonal
-// incomplete Cholesky of block_incomplete_cholesky.hpp (one block per OpenMP thread, cut by
-// breadth-first level sets with a separator swept last, level_set_partition.hpp; relaxation
-// omega = 0.95):
+// incomplete Cholesky of block_incomplete_cholesky.hpp (one block per OpenMP thread: ranges of
+// rows with a separator swept last, or breadth-first level sets where that separator is large,
+// row_range_partition.hpp; relaxation omega = 0.95):
 //   r = b - A x,  z = M^{-1} r,  p = z;  repeat  q = A p,  alpha = (r.z) / (p.q),  x += alpha p,
 //   r -= alpha q,  z = M^{-1} r,  beta = (r.z)_new / (r.z),  p = z + beta p
 // until ||r|| <= tolerance ||b||; then the true residual ||b - Ax|| / ||b|| is checked and the
@@ -26,6 +26,7 @@
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 #include "linear_solvers/cluster_deflation.hpp"
+#include "linear_solvers/row_range_partition.hpp"
 #include "linear_solvers/row_symmetrisation.hpp"
 #include "linear_solvers/solver_support.hpp"
 #include "linear_solvers/team_cg.hpp"
@@ -79,7 +80,7 @@ public:
     }
     threads_ = omp_get_max_threads();
     RowPartition partition;
-    partition_by_level_sets(*A_, threads_, partition);
+    partition_for_sweeps(*A_, threads_, partition);
     order_.clear();
     scale_.clear();
     component_.clear();
@@ -148,7 +149,9 @@ public:
            ", block-parallel modified diagonal incomplete Cholesky (DIC) "
            "(omega " +
            detail::format_double(relaxation) + ", " + std::to_string(threads_) +
-           (threads_ == 1 ? " block" : " level-set blocks and a separator, solved in their order") +
+           (threads_ == 1 ? " block"
+                          : " blocks (row ranges, or level sets) and a separator, solved in their "
+                            "order") +
            "), stop at true ||b-Ax||/||b|| <= " + detail::format_double(settings_.tolerance) +
            ", max " + std::to_string(settings_.max_iterations) + " iterations";
   }
