@@ -9,7 +9,9 @@
 # 1. Textbook dam break (experiments/textbook_dam_break/, 1,000 steps): timing.us_per_particle_step on 1 and 2
 #    OpenMP threads (median of BENCH_REPEATS runs, interleaved), the phase split, the PPE iterations, the final
 #    front, the CPU time per particle-step (user + sys: what an idle machine would show on 1 thread) and the
-#    same-session figure of the former default solver eigen_cg_ic (1 thread) for the ratio.
+#    same-session figure of the former default solver eigen_cg_ic (1 thread) for the ratio; then BENCH_REPEATS
+#    runs with time.alternate_threads=10 (blocks of 10 steps alternately on 1 and 2 threads in one run): the
+#    2-thread speed-up as the median of the block pairs' ratios, robust to the host's drifting speed.
 # 2. Scaling: the same dam break at about 10^4, 10^5, 10^6 particles (l0 scaled, dt proportional to l0, a few
 #    steps), PETSc GAMG and pcg_block_mic: time per step, peak RSS per particle, and the fitted exponent of time
 #    per step against N.
@@ -58,6 +60,11 @@ if [[ $SKIP != *textbook* ]]; then
     run "textbook_t2_$k" 2 "$TEXTBOOK"
   done
   run textbook_eigen_cg_ic 1 "$TEXTBOOK" --set solver.name=eigen_cg_ic
+  # The same 1,000 steps in blocks of 10, alternately on 1 and 2 threads, in one run (time.alternate_threads):
+  # both thread counts meet every speed level the host goes through.
+  for k in $(seq 1 "$REPEATS"); do
+    run "textbook_alternating_$k" 2 "$TEXTBOOK" --set time.alternate_threads=10
+  done
 fi
 
 if [[ $SKIP != *scaling* ]]; then

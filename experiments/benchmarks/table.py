@@ -71,6 +71,18 @@ if any(run is not None for run in textbook.values()):  # the part was run (BENCH
         print(f"\n2 threads vs 1 thread: {t1 / t2:.2f}x faster (medians)")
     if t1 and ic:
         print(f"pcg_block_mic vs eigen_cg_ic, 1 thread, same session: {ic / t1:.2f}x faster")
+    alternating = [load(f"textbook_alternating_{k}") for k in range(1, REPEATS + 1)]
+    alternating = [run["timing"]["alternating"] for run in alternating if run and "alternating" in run["timing"]]
+    if alternating:
+        print("\n2 threads vs 1 in one run, blocks of 10 steps alternately (time.alternate_threads=10):")
+        print("| run | 1 thread us | 2 threads us | speed-up (totals) | speed-up, median of block pairs (quartiles) |")
+        print("|---|---|---|---|---|")
+        for k, a in enumerate(alternating, 1):
+            q1, q3 = a["speedup_quartiles"]
+            print(f"| {k} | {a['us_per_particle_step_1']:.3f} | {a['us_per_particle_step_T']:.3f} | "
+                  f"{a['speedup']:.2f}x | {a['speedup_median']:.2f}x ({q1:.2f}-{q3:.2f}, {a['pairs']} pairs) |")
+        medians = sorted(a["speedup_median"] for a in alternating)
+        print(f"\nmedian over the runs of the block-pair medians: {medians[len(medians) // 2]:.2f}x")
 
 scaling = [(n, load(f"scaling_{n}_{solver}"), solver) for n in SCALING for solver in ("gamg", "pcg")]
 if any(s for _, s, _ in scaling):

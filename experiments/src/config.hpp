@@ -51,8 +51,9 @@ struct TimeConfig {
   bool adaptive = true;
   double courant = 0.2;
   double dt_max = 1e-3;
-  double dt = 1e-3;  // the fixed step when adaptive = false
-  int max_steps = 0; // 0 = no limit (tests use it for short runs)
+  double dt = 1e-3;          // the fixed step when adaptive = false
+  int max_steps = 0;         // 0 = no limit (tests use it for short runs)
+  int alternate_threads = 0; // benchmark: blocks of this many steps on 1 and on all threads
 };
 
 struct PoliciesConfig {

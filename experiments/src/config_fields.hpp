@@ -84,6 +84,7 @@ void visit_fields(TimeConfig& s, Visitor&& v) {
   v("dt_max", s.dt_max, positive(1.0));
   v("dt", s.dt, positive(1.0));
   v("max_steps", s.max_steps, non_negative(1e9));
+  v("alternate_threads", s.alternate_threads, non_negative(1e9)); // thread_alternation.hpp
 }
 
 template <class Visitor>

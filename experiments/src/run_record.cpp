@@ -86,6 +86,11 @@ void RunRecord::warn(const std::string& message) {
     std::cerr << "warning: " << message << "\n";
 }
 
+void RunRecord::add_timing(const std::string& key, const nlohmann::json& value) {
+  if (!value.is_null())
+    summary_["timing"][key] = value;
+}
+
 void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil,
                        const RunTotals& t) {
   summary_["steps"] = t.steps;

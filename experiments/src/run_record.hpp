@@ -35,6 +35,8 @@ public:
   void add_step(const StepReport& report, double dt);
   void add_row(const std::vector<double>& row) { rows_.push_back(row); }
   void warn(const std::string& message);
+  // summary.json timing.<key> (after finish); a null value is left out.
+  void add_timing(const std::string& key, const nlohmann::json& value);
   void finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil,
               const RunTotals& totals);
   void write_summary(const std::string& path, const std::string& status, const std::string& reason);

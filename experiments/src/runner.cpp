@@ -9,6 +9,7 @@
 #include "experiments/src/scenario.hpp"
 #include "experiments/src/soil_coupling.hpp"
 #include "experiments/src/step_settings.hpp"
+#include "experiments/src/thread_alternation.hpp"
 #include "linear_solvers/matrix_market.hpp"
 #include "methods/time_step.hpp"
 #include "operators/alpha_shape.hpp"
@@ -208,6 +209,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
     ++loop.next_row;
     due_snapshots(0.0);
   }
+  ThreadAlternation alternation(config.time.alternate_threads);
   auto last_checkpoint = Clock::now();
   const auto loop_start = Clock::now();
   ParticleCloud<2> last_good = cloud;
@@ -223,8 +225,10 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
         dt = std::min(dt, target - t);
       last_good = cloud;
       loop.particle_steps += static_cast<double>(cloud.size());
+      alternation.begin_step(steps);
       last = step.advance(cloud, dt, steps, t);
       soil.advance(cloud, step, dt);
+      alternation.end_step(steps, static_cast<double>(cloud.size()));
       if (config.solver.dump_time >= 0 && !loop.dumped &&
           t + dt >= config.solver.dump_time - 1e-12) {
         // The PPE system of this step, for outside tools and the solver tests (Matrix Market).
@@ -272,6 +276,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
     snapshots.write(last_good, t, {});
   }
   progress.finish();
+  alternation.finish();
   const double loop_seconds = seconds_since(loop_start) - output_seconds;
   series.flush();
   if (outcome.exit_code == 0 &&
@@ -284,6 +289,7 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
   record.finish(cloud, step, soil,
                 {t, steps, loop.escaped, seconds_since(start), loop_seconds, output_seconds,
                  loop.particle_steps, loop.initial_area});
+  record.add_timing("alternating", alternation.summary());
   record.write_summary(folder + "/summary.json", outcome.exit_code == 0 ? "completed" : "failed",
                        outcome.message);
   return outcome;

@@ -248,3 +248,38 @@ TEST_CASE("coarse hydrostatic tank: p = 0 at the interface removes the half-spac
   CHECK(b["hydrostatic_std_rel"].get<double>() < 0.07);
   CHECK(std::abs(b["volume_drift"].get<double>()) < 0.01);
 }
+
+TEST_CASE("time.alternate_threads times blocks on 1 and on all threads apart", "[run]") {
+  // A tiny run (40 steps): two threads do not oversubscribe the cores for long.
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(2);
+  RunConfig c =
+      load_config(std::string(MPSLAB_SOURCE_DIR) + "/experiments/dam_break/dam_break.toml",
+                  {"particles.l0=0.01", "time.max_steps=40", "time.alternate_threads=10",
+                   "output.snapshot_times=[]"});
+  c.output.progress = false;
+  const std::string folder = std::string(MPSLAB_BINARY_DIR) + "/test_runs/alternating";
+  fs::remove_all(folder);
+  const RunOutcome outcome = run_simulation(c, folder);
+  const int after = omp_get_max_threads();
+  omp_set_num_threads(before);
+  REQUIRE(outcome.exit_code == 0);
+  CHECK(after == 2); // restored after the 1-thread blocks
+  const auto s = nlohmann::json::parse(slurp(fs::path(folder) / "summary.json"));
+  CHECK(s["steps"] == 40);
+  CHECK(s["timing"]["threads"] == 2);
+  const auto& a = s["timing"]["alternating"];
+  CHECK(a["threads"] == 2);
+  CHECK(a["steps_1"] == 20);
+  CHECK(a["steps_T"] == 20);
+  CHECK(a["pairs"] == 2);
+  CHECK(a["us_per_particle_step_1"].get<double>() > 0);
+  CHECK(a["us_per_particle_step_T"].get<double>() > 0);
+  const double q1 = a["speedup_quartiles"][0], q3 = a["speedup_quartiles"][1];
+  CHECK(q1 <= a["speedup_median"].get<double>());
+  CHECK(a["speedup_median"].get<double>() <= q3);
+  // Off by default: no such entry.
+  const auto plain =
+      run("alternating_off", {"particles.l0=0.01", "time.max_steps=5", "output.snapshot_times=[]"});
+  CHECK_FALSE(plain["timing"].contains("alternating"));
+}
