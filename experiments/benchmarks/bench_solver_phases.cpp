@@ -1,16 +1,17 @@
-// The phases of pcg_block_mic on a PPE system dumped by a run (issue 9): the level-set partition,
-// the symmetric permutation, the block DIC set-up, one preconditioner application, one
-// matrix-vector product and the whole CG from a zero start to ||b - Ax|| / ||b|| <= 1e-8, each on
-// OMP_NUM_THREADS threads (one block per thread; one thread solves the matrix in its own order, as
-// the solver does). The system comes from MPSLAB_PPE_A and MPSLAB_PPE_B (Matrix Market files
-// written by solver.dump_time), e.g. the textbook dam break at 0.15 s:
+// The phases of pcg_block_mic on a PPE system dumped by a run (issue 9): the partition (row ranges,
+// or level sets: partition_for_sweeps), the symmetric permutation, the block DIC set-up, one
+// preconditioner application, one matrix-vector product and the whole CG from a zero start to ||b -
+// Ax|| / ||b|| <= 1e-8, each on OMP_NUM_THREADS threads (one block per thread; one thread solves
+// the matrix in its own order, as the solver does). The system comes from MPSLAB_PPE_A and
+// MPSLAB_PPE_B (Matrix Market files written by solver.dump_time), e.g. the textbook dam break at
+// 0.15 s:
 //   build/mpslab run experiments/textbook_dam_break/textbook_dam_break.toml --out /tmp/ppe
 //     --set solver.dump_time=0.15   (one command)
 //   MPSLAB_PPE_A=/tmp/ppe/ppe_A.mtx MPSLAB_PPE_B=/tmp/ppe/ppe_b.mtx OMP_NUM_THREADS=2
 //     build/benchmarks/bench_solver_phases --benchmark_repetitions=5   (one command)
 #include "linear_solvers/block_incomplete_cholesky.hpp"
-#include "linear_solvers/level_set_partition.hpp"
 #include "linear_solvers/matrix_market.hpp"
+#include "linear_solvers/row_range_partition.hpp"
 #include "linear_solvers/team_cg.hpp"
 
 #include <benchmark/benchmark.h>
@@ -45,15 +46,15 @@ const Prepared* system_or_skip(benchmark::State& state) {
     p.A = read_matrix_market(a).A;
     p.A.makeCompressed();
     const Eigen::VectorXd b_in = read_matrix_market_vector(b);
-    RowPartition level_sets;
-    partition_by_level_sets(p.A, omp_get_max_threads(), level_sets);
+    RowPartition sweeps;
+    partition_for_sweeps(p.A, omp_get_max_threads(), sweeps);
     p.b = b_in;
-    if (level_sets.parts() > 1) {
-      permute_symmetrically(p.A, level_sets.rows, p.B);
-      for (std::size_t at = 0; at < level_sets.rows.size(); ++at)
-        p.b[static_cast<Eigen::Index>(at)] = b_in[level_sets.rows[at]];
+    if (sweeps.parts() > 1) {
+      permute_symmetrically(p.A, sweeps.rows, p.B);
+      for (std::size_t at = 0; at < sweeps.rows.size(); ++at)
+        p.b[static_cast<Eigen::Index>(at)] = b_in[sweeps.rows[at]];
     }
-    p.partition = contiguous(level_sets);
+    p.partition = contiguous(sweeps);
     prepared = std::move(p);
   }
   state.counters["rows"] = static_cast<double>(prepared->A.rows());
@@ -70,18 +71,18 @@ void partition(benchmark::State& state) {
     return;
   RowPartition out;
   for (auto _ : state)
-    partition_by_level_sets(p->A, omp_get_max_threads(), out);
+    partition_for_sweeps(p->A, omp_get_max_threads(), out);
 }
 
 void permute(benchmark::State& state) {
   const Prepared* p = system_or_skip(state);
   if (!p)
     return;
-  RowPartition level_sets;
-  partition_by_level_sets(p->A, omp_get_max_threads(), level_sets);
+  RowPartition sweeps;
+  partition_for_sweeps(p->A, omp_get_max_threads(), sweeps);
   SparseMatrix B;
   for (auto _ : state)
-    permute_symmetrically(p->A, level_sets.rows, B);
+    permute_symmetrically(p->A, sweeps.rows, B);
 }
 
 void factorise(benchmark::State& state) {

@@ -225,10 +225,10 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
         dt = std::min(dt, target - t);
       last_good = cloud;
       loop.particle_steps += static_cast<double>(cloud.size());
-      alternation.begin_step(steps);
+      alternation.begin_step(steps, step.times());
       last = step.advance(cloud, dt, steps, t);
       soil.advance(cloud, step, dt);
-      alternation.end_step(steps, static_cast<double>(cloud.size()));
+      alternation.end_step(steps, static_cast<double>(cloud.size()), step.times());
       if (config.solver.dump_time >= 0 && !loop.dumped &&
           t + dt >= config.solver.dump_time - 1e-12) {
         // The PPE system of this step, for outside tools and the solver tests (Matrix Market).

@@ -1,7 +1,8 @@
 // The benchmark mode time.alternate_threads = B: with B > 0 and more than one OpenMP thread, the
 // step loop runs blocks of B steps alternately on 1 thread and on all T threads, and times each
 // step (MPS step and soil) on the thread count it ran on. summary.json timing.alternating then
-// gives both costs per particle-step and their ratio over the same stretch of the same run.
+// gives both costs per particle-step (in all and by phase) and their ratio over the same stretch
+// of the same run.
 //
 // Why: on a shared machine the speed of a core drifts by 30 % and more within minutes, so two runs
 // one after the other (1 thread, then T) compare two different machines. Blocks of a few tens of
@@ -9,6 +10,8 @@
 // The results stay a valid run (only the round-off of the dot products depends on the thread
 // count); after a resume the figures count the resumed part only.
 #pragma once
+
+#include "methods/mps_step.hpp"
 
 #include <nlohmann/json.hpp>
 #include <omp.h>
@@ -30,22 +33,30 @@ public:
 
   bool active() const { return block_ > 0 && threads_ > 1; }
 
-  // Before step number `step` (0, 1, ...): the thread count of its block; starts its clock.
-  void begin_step(long step) {
+  // Before step number `step` (0, 1, ...): the thread count of its block; starts its clock and
+  // notes the MPS step's phase clocks.
+  void begin_step(long step, const PhaseTimes& phases) {
     if (!active())
       return;
     on_one_ = (step / block_) % 2 == 0;
     omp_set_num_threads(on_one_ ? 1 : threads_);
+    phases_before_ = phases;
     start_ = std::chrono::steady_clock::now();
   }
 
   // After the step, with the particles it advanced.
-  void end_step(long step, double particles) {
+  void end_step(long step, double particles, const PhaseTimes& phases) {
     if (!active())
       return;
     Share& share = on_one_ ? one_ : all_;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    share.neighbours += phases.neighbours - phases_before_.neighbours;
+    share.explicit_step += phases.explicit_step - phases_before_.explicit_step;
+    share.collision += phases.collision - phases_before_.collision;
+    share.assembly += phases.assembly - phases_before_.assembly;
+    share.solve += phases.solve - phases_before_.solve;
+    share.correction += phases.correction - phases_before_.correction;
     share.seconds += seconds;
     share.particle_steps += particles;
     ++share.steps;
@@ -84,7 +95,9 @@ public:
             {"speedup", us_all > 0 ? us_one / us_all : 0.0},
             {"pairs", ratio.size()},
             {"speedup_median", quantile(0.5)},
-            {"speedup_quartiles", {quantile(0.25), quantile(0.75)}}};
+            {"speedup_quartiles", {quantile(0.25), quantile(0.75)}},
+            {"phases_1", one_.phase_us()},
+            {"phases_T", all_.phase_us()}};
   }
 
 private:
@@ -92,14 +105,22 @@ private:
     double seconds = 0.0, particle_steps = 0.0;
     double us() const { return particle_steps > 0 ? 1e6 * seconds / particle_steps : 0.0; }
   };
-  struct Share : Time {
+  struct Share : Time, PhaseTimes {
     long steps = 0;
     std::vector<Time> blocks; // each block's
+    // Each phase in us per particle-step.
+    nlohmann::json phase_us() const {
+      const double to_us = particle_steps > 0 ? 1e6 / particle_steps : 0.0;
+      return {{"neighbours", to_us * neighbours}, {"explicit", to_us * explicit_step},
+              {"collision", to_us * collision},   {"assembly", to_us * assembly},
+              {"solve", to_us * solve},           {"correction", to_us * correction}};
+    }
   };
   int block_;
   int threads_;
   bool on_one_ = false;
   std::chrono::steady_clock::time_point start_{};
+  PhaseTimes phases_before_;
   Share one_, all_;
 };
 
