@@ -133,6 +133,7 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
     Stopwatch watch(times_.neighbours);
     report.neighbour_rebuilt = update_neighbours(cloud) || report.neighbour_rebuilt;
   }
+  report.neighbour_pairs = list_.pairs.size();
   pressure_phase(cloud, dt, report, step, time);
   correction_phase(cloud, dt);
   // Soil: keep the hydrodynamic acceleration, hand position and velocity back to the soil

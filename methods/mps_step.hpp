@@ -69,7 +69,8 @@ struct StepReport {
   std::size_t surface = 0;
   std::size_t collisions = 0;
   std::size_t escaped = 0;
-  bool neighbour_rebuilt = false; // the neighbour list was searched again in this step
+  std::size_t neighbour_pairs = 0; // stored (i, j) pairs of the list after the last update
+  bool neighbour_rebuilt = false;  // the neighbour list was searched again in this step
 };
 
 struct PhaseTimes {

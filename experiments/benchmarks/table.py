@@ -128,8 +128,8 @@ if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
     print("\n## Particle sizes (same EMPS operators and solver, the first 0.05 s after the release, before the front reaches the pile, 1 thread)\n")
     print("| cloud | solver | particles | steps | us/particle-step, median (runs) | vs uniform-group | vs water only | "
           "neighbours / solve / other us/particle-step | PPE iterations | unknowns per particle | "
-          "step loop s / CPU s whole run (set-up included) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "neighbour pairs per particle | step loop s / CPU s whole run (set-up included) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 
     def median_us(cloud, tags):
         runs = sizes_runs(cloud, tags)
@@ -141,7 +141,7 @@ if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
             runs = sizes_runs(cloud, tags)
             if not runs:
                 if cloud != "water_only" or tags != ["former"]:
-                    print(f"| {label} | | | | failed | | | | | | |")
+                    print(f"| {label} | | | | failed | | | | | | | |")
                 continue
             us = statistics.median(r["timing"]["us_per_particle_step"] for r in runs)
             ratio = f"{us / uniform:.2f}x" if uniform else "-"
@@ -156,4 +156,4 @@ if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
             print(f"| {label} | {s['ppe']['solver']} | {s['counts']['total']} | {s['steps']} | **{us:.2f}** "
                   f"({spread}) | {ratio} | {split[0]:.2f} / {split[1]:.2f} / {other:.2f} | "
                   f"{s['ppe']['iterations_mean']:.1f} | {s['ppe']['unknowns_mean'] / s['counts']['total']:.3f} | "
-                  f"{loop:.2f} / {cpu:.2f} |")
+                  f"{s.get('neighbours', {}).get('pairs_per_particle', float('nan')):.2f} | {loop:.2f} / {cpu:.2f} |")

@@ -11,7 +11,7 @@ namespace mpslab {
 namespace {
 
 constexpr std::uint64_t magic = 0x4b43424c5350534dULL; // "MSPSLBCK"
-constexpr std::uint32_t version = 1;
+constexpr std::uint32_t version = 2; // 2: the run record keeps the neighbour pairs
 
 } // namespace
 

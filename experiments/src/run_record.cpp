@@ -77,6 +77,7 @@ void RunRecord::add_step(const StepReport& r, double dt) {
   not_converged_ += !r.solve.converged;
   rebuilds_ += r.neighbour_rebuilt;
   unknowns_ += static_cast<double>(r.unknowns);
+  pairs_ += static_cast<double>(r.neighbour_pairs);
   dt_min_ = std::min(dt_min_, dt);
   dt_max_ = std::max(dt_max_, dt);
 }
@@ -120,6 +121,13 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
   ppe["not_converged_steps"] = not_converged_;
   ppe["neighbour_rebuilds"] = rebuilds_;
   ppe["describe"] = step.solver_description();
+  // The neighbour list (after each step's last update): the pair count, mean over the steps, and
+  // per particle of the final cloud.
+  const double pairs = steps_ ? pairs_ / steps_ : NAN;
+  summary_["neighbours"] = {
+      {"pairs_mean", number(pairs)},
+      {"pairs_per_particle",
+       number(cloud.size() ? pairs / static_cast<double>(cloud.size()) : NAN)}};
   validation(cloud, step, t);
   soil_metrics(soil);
 }
@@ -226,7 +234,7 @@ void RunRecord::save(StateWriter& out) const {
   out.put(rows_);
   for (long x : {iterations_, max_iterations_, not_converged_, rebuilds_, steps_})
     out.put(x);
-  for (double x : {initial_top_, max_residual_, unknowns_, dt_min_, dt_max_})
+  for (double x : {initial_top_, max_residual_, unknowns_, dt_min_, dt_max_, pairs_})
     out.put(x);
   out.put(warnings_);
 }
@@ -238,7 +246,7 @@ void RunRecord::load(StateReader& in) {
   in.get(rows_);
   for (long* x : {&iterations_, &max_iterations_, &not_converged_, &rebuilds_, &steps_})
     in.get(*x);
-  for (double* x : {&initial_top_, &max_residual_, &unknowns_, &dt_min_, &dt_max_})
+  for (double* x : {&initial_top_, &max_residual_, &unknowns_, &dt_min_, &dt_max_, &pairs_})
     in.get(*x);
   in.get(warnings_);
 }

@@ -54,7 +54,7 @@ private:
       rows_; // t, dt, front_x, fluid KE, soil KE, ... as in timeseries.csv
   double initial_top_ = 0.0;
   long iterations_ = 0, max_iterations_ = 0, not_converged_ = 0, rebuilds_ = 0, steps_ = 0;
-  double max_residual_ = 0.0, unknowns_ = 0.0, dt_min_ = 1e300, dt_max_ = 0.0;
+  double max_residual_ = 0.0, unknowns_ = 0.0, dt_min_ = 1e300, dt_max_ = 0.0, pairs_ = 0.0;
   std::size_t warnings_ = 0;
 };
 

@@ -83,6 +83,11 @@ TEST_CASE("a water run writes a complete run folder", "[run]") {
   CHECK(s["counts"]["fluid"] == 200);
   CHECK(s["counts"]["wall"].get<int>() > 0);
   CHECK(s["timing"]["us_per_particle_step"].get<double>() > 0);
+  // Each particle lists the neighbours within the larger radius, re_lap = 3.1 l0: about pi 3.1^2
+  // = 30 in the bulk, fewer at walls and the surface.
+  const double pairs = s["neighbours"]["pairs_per_particle"];
+  CHECK(pairs > 10.0);
+  CHECK(pairs < 31.0);
   CHECK(s["build"]["build_type"].is_string());
   CHECK(fs::exists(folder / "resolved.toml"));
   // The time series: header, rows at the interval, NaN for soil without soil.
