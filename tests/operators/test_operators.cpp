@@ -339,3 +339,29 @@ TEST_CASE("all diameters equal: EMPS differs from classic on a jittered lattice 
     CHECK(d.lap > 1e-6);
   }
 }
+
+TEMPLATE_LIST_TEST_CASE("gradient: p^ found in the gradient's own loop gives the bits of p^ first",
+                        "[gradient]", policy_types_t<GradientPolicy>) {
+  // pressure_gradient finds p^_i inside its particle loop for the policies that read p^_i alone
+  // (own_minimum_only); here every policy is also run on a p^ computed beforehand by
+  // minimum_neighbour_pressure, with dummy particles and pairs beyond re_n in the cloud.
+  ParticleCloud<2> cloud = square_block<2>(16, l0);
+  jitter(cloud, 0.3, l0, 5);
+  for (std::size_t i = 0; i < cloud.size(); i += 7)
+    cloud.kind[i] = ParticleKind::dummy;
+  std::vector<double> p(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    p[i] = 1.0e3 * test_field<2>(cloud.position[i]);
+  const EmpsLists lists(cloud, params);
+  const auto grad = gradient_of(TestType{}, cloud, lists.list, lists.ref, p);
+  std::vector<double> p_hat(cloud.size());
+  minimum_neighbour_pressure<2>(cloud, lists.list, p, p_hat);
+  std::size_t lowered = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    lowered += p_hat[i] < p[i];
+    const Vec<2> expected = TestType{}.template at<2>(i, lists.list.of(i), p, p_hat, lists.ref);
+    CHECK(grad[i].x() == expected.x());
+    CHECK(grad[i].y() == expected.y());
+  }
+  CHECK(lowered > cloud.size() / 2); // the minimum is taken over real neighbours
+}
