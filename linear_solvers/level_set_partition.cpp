@@ -40,16 +40,22 @@ int breadth_first(const SparseMatrix& A, int start, int stamp, std::vector<int>&
 
 } // namespace
 
-void partition_by_level_sets(const SparseMatrix& A, int parts, RowPartition& partition) {
-  const int n = static_cast<int>(A.rows());
+int clamp_parts(int n, int parts, RowPartition& partition) {
   parts = std::max(1, std::min(parts, std::max(1, n)));
   partition.rows.resize(static_cast<std::size_t>(n));
   if (parts == 1) {
     partition.part_start = {0, n};
     for (int i = 0; i < n; ++i)
       partition.rows[i] = i;
-    return;
   }
+  return parts;
+}
+
+void partition_by_level_sets(const SparseMatrix& A, int parts, RowPartition& partition) {
+  const int n = static_cast<int>(A.rows());
+  parts = clamp_parts(n, parts, partition);
+  if (parts == 1)
+    return;
   // Level-set order, component by component; a probing search finds a pseudo-peripheral start.
   // (+1: the branch-free scan writes one column past the last row reached.)
   std::vector<int> mark(static_cast<std::size_t>(n), 0), order(static_cast<std::size_t>(n) + 1),

@@ -30,6 +30,10 @@ struct RowPartition {
   int parts() const { return static_cast<int>(part_start.size()) - 1; }
 };
 
+// The part count clamped to 1 .. max(1, n), with partition.rows sized n; one part is set here as
+// the identity (every row in index order, no separator). Shared by the partitions.
+int clamp_parts(int n, int parts, RowPartition& partition);
+
 // parts == 1 gives the identity (every row in one part, in index order, no separator). A is read as
 // a graph only (its pattern must be structurally symmetric; values are ignored).
 void partition_by_level_sets(const SparseMatrix& A, int parts, RowPartition& partition);

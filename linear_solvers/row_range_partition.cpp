@@ -9,14 +9,9 @@ namespace mpslab {
 
 int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& partition) {
   const int n = static_cast<int>(A.rows());
-  parts = std::max(1, std::min(parts, std::max(1, n)));
-  partition.rows.resize(static_cast<std::size_t>(n));
-  if (parts == 1) {
-    partition.part_start = {0, n};
-    for (int i = 0; i < n; ++i)
-      partition.rows[i] = i;
+  parts = clamp_parts(n, parts, partition);
+  if (parts == 1)
     return 0;
-  }
   // lowest_i, the smallest column of row i (the row itself when it has no entry below it).
   const int* outer = A.outerIndexPtr();
   const int* column = A.innerIndexPtr();

@@ -43,9 +43,9 @@ void minimum_neighbour_pressure(const ParticleCloud<D>& cloud, const NeighbourLi
 }
 
 // A policy whose gradient at i reads p^ at i alone declares `own_minimum_only = true`: p^_i is then
-// found in the same particle loop, just before the gradient reads the same pairs again (from
-// the cache: one pass over the list instead of two). Any other policy (CMPS reads p^_j) gets the
-// whole p^ first.
+// found in the same particle loop, just before the gradient reads the same pairs again (from the
+// cache; one parallel loop instead of two, no measurable gain on the textbook case). Any other
+// policy (CMPS reads p^_j) gets the whole p^ first.
 template <class P>
 constexpr bool reads_own_minimum_only() {
   if constexpr (requires { P::own_minimum_only; })
