@@ -16,7 +16,6 @@ namespace mpslab {
 
 struct ClassicGradient {
   static constexpr std::string_view name = "classic";
-  static constexpr bool own_minimum_only = true; // reads p^_i only (gradient.hpp)
   static constexpr std::string_view description = "(d/n0) sum (p_j - p^_i) r_ij w_ij / r_ij^2, p^ "
                                                   "= neighbourhood minimum (Koshizuka et al. 1998)";
 

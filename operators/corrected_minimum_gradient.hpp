@@ -19,7 +19,6 @@ namespace mpslab {
 
 struct CorrectedMinimumGradient {
   static constexpr std::string_view name = "corrected_minimum";
-  static constexpr bool own_minimum_only = true; // reads p^_i only (gradient.hpp)
   static constexpr std::string_view description =
       "C_i^-1 sum (p_j - p^_i) r_ij w_ij / r_ij^2, corrective matrix on the classic p^ form "
       "(Khayyer & Gotoh 2011)";

@@ -18,7 +18,6 @@ namespace mpslab {
 
 struct DirectionalGradient {
   static constexpr std::string_view name = "directional";
-  static constexpr bool own_minimum_only = true; // reads p^_i only (gradient.hpp)
   static constexpr std::string_view description =
       "sum (p_j - p^_i) r_k,ij w_ij / (n_k,i r_ij^2), directional normalisation (EMPS)";
 

@@ -19,39 +19,21 @@ namespace mpslab {
 // p^_i = min(p_i, min_j p_j) over the neighbours within re_n (w_n > 0) that are not dummy
 // particles.
 template <int D>
-double minimum_neighbour_pressure_at(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
-                                     std::span<const double> p, std::size_t i) {
-  // No branch on the radius test (about half the stored pairs lie beyond re_n, in no pattern):
-  // the candidate is picked from {p_i, p_j} by index, which compiles to a load, where a ?: became a
-  // mispredicted jump (3 ns a pair).
-  double m = p[i];
-  for (const auto& pair : list.of(i)) {
-    const bool in_range = (pair.w_n > 0.0) & (cloud.kind[pair.j] != ParticleKind::dummy);
-    const double candidate[2] = {p[i], p[pair.j]};
-    m = std::min(m, candidate[in_range]);
-  }
-  return m;
-}
-
-template <int D>
 void minimum_neighbour_pressure(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
                                 std::type_identity_t<std::span<const double>> p,
                                 std::type_identity_t<std::span<double>> p_hat) {
   for_each_particle(list.size(), [&](std::size_t i) {
-    p_hat[i] = minimum_neighbour_pressure_at(cloud, list, p, i);
+    // No branch on the radius test (about half the stored pairs lie beyond re_n, in no pattern):
+    // the candidate is picked from {p_i, p_j} by index, which compiles to a load, where a ?:
+    // became a mispredicted jump (3 ns a pair).
+    double m = p[i];
+    for (const auto& pair : list.of(i)) {
+      const bool in_range = (pair.w_n > 0.0) & (cloud.kind[pair.j] != ParticleKind::dummy);
+      const double candidate[2] = {p[i], p[pair.j]};
+      m = std::min(m, candidate[in_range]);
+    }
+    p_hat[i] = m;
   });
-}
-
-// A policy whose gradient at i reads p^ at i alone declares `own_minimum_only = true`: p^_i is then
-// found in the same particle loop, just before the gradient reads the same pairs again (from the
-// cache; one parallel loop instead of two, no measurable gain on the textbook case). Any other
-// policy (CMPS reads p^_j) gets the whole p^ first.
-template <class P>
-constexpr bool reads_own_minimum_only() {
-  if constexpr (requires { P::own_minimum_only; })
-    return P::own_minimum_only;
-  else
-    return false;
 }
 
 // A gradient policy: a name, a description and the gradient at particle i from its pairs, p and p^.
@@ -70,18 +52,11 @@ void pressure_gradient(const Gradient& policy, const ParticleCloud<D>& cloud,
                        std::type_identity_t<std::span<const double>> p,
                        std::type_identity_t<std::span<Vec<D>>> grad) {
   std::vector<double> p_hat(list.size());
+  minimum_neighbour_pressure<D>(cloud, list, p, p_hat);
   const std::span<const double> p_min(p_hat);
-  if constexpr (reads_own_minimum_only<Gradient>()) {
-    for_each_particle(list.size(), [&](std::size_t i) {
-      p_hat[i] = minimum_neighbour_pressure_at(cloud, list, p, i);
-      grad[i] = policy.template at<D>(i, list.of(i), p, p_min, ref);
-    });
-  } else {
-    minimum_neighbour_pressure<D>(cloud, list, p, p_hat);
-    for_each_particle(list.size(), [&](std::size_t i) {
-      grad[i] = policy.template at<D>(i, list.of(i), p, p_min, ref);
-    });
-  }
+  for_each_particle(list.size(), [&](std::size_t i) {
+    grad[i] = policy.template at<D>(i, list.of(i), p, p_min, ref);
+  });
 }
 
 } // namespace mpslab

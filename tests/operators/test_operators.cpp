@@ -340,11 +340,10 @@ TEST_CASE("all diameters equal: EMPS differs from classic on a jittered lattice 
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("gradient: p^ found in the gradient's own loop gives the bits of p^ first",
+TEMPLATE_LIST_TEST_CASE("gradient: pressure_gradient gives the bits of the policy on p^",
                         "[gradient]", policy_types_t<GradientPolicy>) {
-  // pressure_gradient finds p^_i inside its particle loop for the policies that read p^_i alone
-  // (own_minimum_only); here every policy is also run on a p^ computed beforehand by
-  // minimum_neighbour_pressure, with dummy particles and pairs beyond re_n in the cloud.
+  // Every policy run by pressure_gradient and directly on a p^ from minimum_neighbour_pressure
+  // (branch-free), with dummy particles and pairs beyond re_n in the cloud.
   ParticleCloud<2> cloud = square_block<2>(16, l0);
   jitter(cloud, 0.3, l0, 5);
   for (std::size_t i = 0; i < cloud.size(); i += 7)
