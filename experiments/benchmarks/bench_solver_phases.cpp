@@ -29,6 +29,7 @@ namespace {
 struct Prepared {
   SparseMatrix A, B;
   Eigen::VectorXd b;
+  RowPartition sweeps;    // of A, as the solver cuts it
   RowPartition partition; // of B (contiguous)
   const SparseMatrix& solved() const { return partition.parts() > 1 ? B : A; }
 };
@@ -46,15 +47,14 @@ const Prepared* system_or_skip(benchmark::State& state) {
     p.A = read_matrix_market(a).A;
     p.A.makeCompressed();
     const Eigen::VectorXd b_in = read_matrix_market_vector(b);
-    RowPartition sweeps;
-    partition_for_sweeps(p.A, omp_get_max_threads(), sweeps);
+    partition_for_sweeps(p.A, omp_get_max_threads(), p.sweeps);
     p.b = b_in;
-    if (sweeps.parts() > 1) {
-      permute_symmetrically(p.A, sweeps.rows, p.B);
-      for (std::size_t at = 0; at < sweeps.rows.size(); ++at)
-        p.b[static_cast<Eigen::Index>(at)] = b_in[sweeps.rows[at]];
+    if (p.sweeps.parts() > 1) {
+      permute_symmetrically(p.A, p.sweeps.rows, p.B);
+      for (std::size_t at = 0; at < p.sweeps.rows.size(); ++at)
+        p.b[static_cast<Eigen::Index>(at)] = b_in[p.sweeps.rows[at]];
     }
-    p.partition = contiguous(sweeps);
+    p.partition = contiguous(p.sweeps);
     prepared = std::move(p);
   }
   state.counters["rows"] = static_cast<double>(prepared->A.rows());
@@ -78,11 +78,9 @@ void permute(benchmark::State& state) {
   const Prepared* p = system_or_skip(state);
   if (!p)
     return;
-  RowPartition sweeps;
-  partition_for_sweeps(p->A, omp_get_max_threads(), sweeps);
   SparseMatrix B;
   for (auto _ : state)
-    permute_symmetrically(p->A, sweeps.rows, B);
+    permute_symmetrically(p->A, p->sweeps.rows, B);
 }
 
 void factorise(benchmark::State& state) {
