@@ -74,7 +74,8 @@ public:
 
   // {block_steps, threads, steps_1, steps_T, us_per_particle_step_1, ..._T, speedup (the ratio of
   // those two), pairs, speedup_median and its quartiles (of the ratios of each 1-thread block to
-  // the T-thread block after it)}; null when the mode is off.
+  // the T-thread block after it), block_us_1 and block_us_T (each block pair in run order)}; null
+  // when the mode is off.
   nlohmann::json summary() const {
     if (!active())
       return nullptr;
@@ -82,6 +83,11 @@ public:
     std::vector<double> ratio;
     for (std::size_t k = 0; k < std::min(one_.blocks.size(), all_.blocks.size()); ++k)
       ratio.push_back(one_.blocks[k].us() / all_.blocks[k].us());
+    nlohmann::json block_us_1 = nlohmann::json::array(), block_us_T = nlohmann::json::array();
+    for (std::size_t k = 0; k < ratio.size(); ++k) {
+      block_us_1.push_back(one_.blocks[k].us());
+      block_us_T.push_back(all_.blocks[k].us());
+    }
     std::sort(ratio.begin(), ratio.end());
     auto quantile = [&](double q) {
       return ratio.empty() ? 0.0 : ratio[static_cast<std::size_t>(q * (ratio.size() - 1) + 0.5)];
@@ -96,6 +102,8 @@ public:
             {"pairs", ratio.size()},
             {"speedup_median", quantile(0.5)},
             {"speedup_quartiles", {quantile(0.25), quantile(0.75)}},
+            {"block_us_1", block_us_1},
+            {"block_us_T", block_us_T},
             {"phases_1", one_.phase_us()},
             {"phases_T", all_.phase_us()}};
   }
