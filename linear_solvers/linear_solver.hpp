@@ -4,6 +4,10 @@
 //   handle;
 //                         A must stay alive and unchanged until the last solve() after it (a
 //                         backend may read it in place, as PETSc's KSPSetOperators does)
+//   compute(A, symmetry, lattice_order)  the same, told an order of the rows that follows a
+//                         spatial lattice (a grid's natural ordering); a backend whose
+//                         preconditioner depends on the ordering may factorise in it, the others
+//                         ignore it (the default)
 //   solve(b, x)           x holds the initial guess on entry (warm start) and the solution on exit
 //   describe()            what actually ran: method, preconditioner, tolerances (the -ksp_view
 //   habit)
@@ -16,6 +20,7 @@
 #include <Eigen/SparseCore>
 
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -51,6 +56,12 @@ class LinearSolver {
 public:
   virtual ~LinearSolver() = default;
   virtual void compute(const SparseMatrix& A, MatrixSymmetry symmetry) = 0;
+  // lattice_order: a permutation of the rows (empty: none).
+  virtual void compute(const SparseMatrix& A, MatrixSymmetry symmetry,
+                       std::span<const int> lattice_order) {
+    static_cast<void>(lattice_order);
+    compute(A, symmetry);
+  }
   virtual SolveResult solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
   virtual std::string name() const = 0;
   virtual std::string describe() const = 0;

@@ -10,7 +10,11 @@
 // O(nnz) (the partition too), cheap enough to redo every step; x on entry is the warm start.
 // On more than one thread the system is solved in the partition's sweep order (B = P A P^T, P b,
 // P x: permute_symmetrically), so every thread's interior is one contiguous block of each vector
-// and of the matrix, and the iteration runs in one parallel region (team_cg.hpp). Every dot product
+// and of the matrix, and the iteration runs in one parallel region (team_cg.hpp); told a lattice
+// order of the rows (compute with lattice_order, as the PPE assembly gives it) the row ranges are
+// ranges of that order, whose separator is shorter and whose DIC needs fewer iterations than the
+// row numbering's (textbook dam break on 2 threads: 75 against about 250 separator rows, 20.4
+// against 21.6 iterations). One thread ignores it: permuting costs it about what it saves. Every dot product
 // is summed in a fixed order, so the result depends on the thread count only; one thread solves A
 // itself, in its own order.
 //
@@ -46,6 +50,11 @@ public:
       : settings_(settings), symmetrise_(symmetrise) {}
 
   void compute(const SparseMatrix& A, MatrixSymmetry symmetry) override {
+    compute(A, symmetry, {});
+  }
+
+  void compute(const SparseMatrix& A, MatrixSymmetry symmetry,
+               std::span<const int> lattice_order) override {
     detail::require_square(A, name());
     if (!symmetrise_)
       detail::require_symmetric(symmetry, name(), "conjugate gradients needs a symmetric matrix");
@@ -80,7 +89,10 @@ public:
     }
     threads_ = omp_get_max_threads();
     RowPartition partition;
-    partition_for_sweeps(*A_, threads_, partition);
+    // One thread solves A in its own order: the permutation to the lattice order costs more than
+    // the iterations it saves there.
+    partition_for_sweeps(*A_, threads_, partition, 0.125,
+                         threads_ > 1 ? lattice_order : std::span<const int>());
     order_.clear();
     scale_.clear();
     component_.clear();

@@ -3,27 +3,52 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace mpslab {
 
-int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& partition) {
+int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& partition,
+                            std::span<const int> order) {
   const int n = static_cast<int>(A.rows());
   parts = clamp_parts(n, parts, partition);
-  if (parts == 1)
+  if (!order.empty() && static_cast<int>(order.size()) != n)
+    throw std::invalid_argument("partition_by_row_ranges: an order of " +
+                                std::to_string(order.size()) + " rows for a matrix of " +
+                                std::to_string(n));
+  if (parts == 1) {
+    if (!order.empty())
+      partition.rows.assign(order.begin(), order.end());
     return 0;
-  // lowest_i, the smallest column of row i (the row itself when it has no entry below it).
+  }
+  // The position of each row in the order (i itself without one).
+  std::vector<int> position;
+  if (!order.empty()) {
+    position.assign(static_cast<std::size_t>(n), -1);
+    for (int at = 0; at < n; ++at)
+      if (order[at] < 0 || order[at] >= n || position[order[at]] >= 0)
+        throw std::invalid_argument(
+            "partition_by_row_ranges: the order is not a permutation (row " +
+            std::to_string(order[at]) + " at position " + std::to_string(at) + ")");
+      else
+        position[order[at]] = at;
+  }
+  // lowest_at, the smallest position of a column of the row at position at (at itself when it has
+  // no entry before it).
   const int* outer = A.outerIndexPtr();
   const int* column = A.innerIndexPtr();
   const int* count = A.isCompressed() ? nullptr : A.innerNonZeroPtr();
+  const int* place = position.empty() ? nullptr : position.data();
   std::vector<int> lowest(static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
+  for (int at = 0; at < n; ++at) {
+    const int i = place ? order[at] : at;
     const int end = count ? outer[i] + count[i] : outer[i + 1];
-    int low = i;
+    int low = at;
     for (int p = outer[i]; p < end; ++p)
-      low = std::min(low, column[p]);
-    lowest[i] = low;
+      low = std::min(low, place ? place[column[p]] : column[p]);
+    lowest[at] = low;
   }
   // The cuts, twice: equal ranges, then ranges with equal interiors.
   std::vector<std::int64_t> cut(static_cast<std::size_t>(parts) + 1);
@@ -52,14 +77,15 @@ int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& part
         partition.part_start[b] + static_cast<int>(cut[b + 1] - cut[b]) - separator_of[b];
   int interior_at = 0, separator_at = partition.part_start[parts];
   for (int b = 0; b < parts; ++b)
-    for (std::int64_t i = cut[b]; i < cut[b + 1]; ++i)
-      partition.rows[lowest[i] < cut[b] ? separator_at++ : interior_at++] = static_cast<int>(i);
+    for (std::int64_t at = cut[b]; at < cut[b + 1]; ++at)
+      partition.rows[lowest[at] < cut[b] ? separator_at++ : interior_at++] =
+          place ? order[at] : static_cast<int>(at);
   return separator;
 }
 
 bool partition_for_sweeps(const SparseMatrix& A, int parts, RowPartition& partition,
-                          double max_separator_share) {
-  const int separator = partition_by_row_ranges(A, parts, partition);
+                          double max_separator_share, std::span<const int> order) {
+  const int separator = partition_by_row_ranges(A, parts, partition, order);
   if (separator <= max_separator_share * static_cast<double>(A.rows()))
     return true;
   partition_by_level_sets(A, parts, partition);

@@ -67,7 +67,7 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
   {
     Stopwatch watch(times_.solve);
     if (report.unknowns > 0) {
-      solver_->compute(system_.A, system_.symmetry);
+      solver_->compute(system_.A, system_.symmetry, system_.lattice_order);
       report.solve = solver_->solve(system_.b, system_.x);
     } else {
       report.solve = {0, 0.0, true};

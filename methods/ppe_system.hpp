@@ -32,11 +32,21 @@ namespace mpslab {
 struct PpeSystem {
   SparseMatrix A;
   Eigen::VectorXd b;
-  Eigen::VectorXd x;            // the solution (and the warm start on entry)
-  std::vector<int> row_of;      // particle -> row, -1 if not an unknown
-  std::vector<int> particle_of; // row -> particle
+  Eigen::VectorXd x;              // the solution (and the warm start on entry)
+  std::vector<int> row_of;        // particle -> row, -1 if not an unknown
+  std::vector<int> particle_of;   // row -> particle
+  std::vector<int> lattice_order; // the rows in the lattice order of their particles
   MatrixSymmetry symmetry = MatrixSymmetry::general;
 };
+
+// Sorts particles (indices into the cloud) stably in the lattice order of their positions: by rows
+// of bins of height h = the smallest diameter among them, bottom-up, and by bins of width h left to
+// right within a row (at most 4 n + 16 bins an axis, so a far particle coarsens the bins instead
+// of making O(extent / h) of them). That is the natural ordering of a grid for the incomplete
+// Cholesky preconditioners, which need fewer iterations in it than in the particle order once the
+// flow has deformed the particles' rows, and row ranges in it are horizontal slabs of the domain
+// with short cuts between them (row_range_partition.hpp).
+void order_in_lattice(const ParticleCloud<2>& cloud, std::vector<int>& rows);
 
 // A pair that enters row i: a Laplacian neighbour, not dummy, and not a solid face seen from a
 // fluid row (face empty: no faces).
@@ -48,7 +58,9 @@ inline bool ppe_pair_counted(const ParticleCloud<2>& cloud, std::span<const char
 }
 
 // Decides the unknowns: not dummy, not on the surface (unless surface_unknowns, and then not a
-// solid face), and with at least one counted pair.
+// solid face), and with at least one counted pair; numbers them in particle order (so that each row
+// is assembled sorted from the pairs, which come in increasing j) and lists the rows in the lattice
+// order of their particles (order_in_lattice) for the solvers that order their preconditioner.
 void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
                          std::span<const char> surface, std::span<const char> face,
                          bool surface_unknowns, PpeSystem& system);

@@ -2,12 +2,15 @@
 // never coupled and equal, and on a grid the separator is exactly the grid row after each cut;
 // partition_for_sweeps keeps it for a coherent numbering and falls back to the level sets for a
 // shuffled one; the block DIC reads a matrix in place only when its rows are split at the
-// diagonal (block_incomplete_cholesky.hpp).
+// diagonal (block_incomplete_cholesky.hpp). In a given order the partition is that of the matrix
+// renumbered in it, and pcg_block_mic told a lattice order on more than one thread solves exactly
+// as on the matrix numbered in that order.
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 #include "linear_solvers/row_range_partition.hpp"
 #include "tests/linear_solvers/ppe_test_matrices.hpp"
 
 #include <catch2/catch.hpp>
+#include <omp.h>
 
 #include <algorithm>
 #include <numeric>
@@ -150,4 +153,81 @@ TEST_CASE("block DIC: a row not split at its diagonal sends the matrix to the co
   CHECK(copied.apply(r.data(), z_copied.data()) == rz);
   CHECK(z == z_copied);
   CHECK(rz > 0.0); // M is positive definite
+}
+
+TEST_CASE("row-range partition in a given order: the ranges of the order, mapped to its rows",
+          "[linear_solvers]") {
+  // Shuffled = P A P^T; in the order that lists the shuffled rows of A's rows 0, 1, ..., the
+  // partition is A's own, row for row.
+  const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 5);
+  const int n = static_cast<int>(system.A.rows());
+  std::vector<int> position(static_cast<std::size_t>(n));
+  std::iota(position.begin(), position.end(), 0);
+  std::shuffle(position.begin(), position.end(), std::mt19937(3));
+  const SparseMatrix shuffled = renumbered(system.A, position);
+  const int parts = GENERATE(1, 2, 3);
+  RowPartition own, ordered;
+  const int separator = partition_by_row_ranges(system.A, parts, own);
+  CHECK(partition_by_row_ranges(shuffled, parts, ordered, position) == separator);
+  CHECK(ordered.part_start == own.part_start);
+  REQUIRE(ordered.rows.size() == own.rows.size());
+  for (std::size_t at = 0; at < own.rows.size(); ++at)
+    CHECK(ordered.rows[at] == position[own.rows[at]]);
+  // An order that is not a permutation of the rows is refused.
+  std::vector<int> twice = position;
+  twice[1] = twice[0];
+  CHECK_THROWS_AS(partition_by_row_ranges(shuffled, 2, ordered, twice), std::invalid_argument);
+  CHECK_THROWS_AS(
+      partition_by_row_ranges(shuffled, 2, ordered, std::span<const int>(twice).first(5)),
+      std::invalid_argument);
+}
+
+TEST_CASE("pcg_block_mic told a lattice order solves as on the matrix numbered in it",
+          "[linear_solvers]") {
+  // A shuffled numbering of the grid, told the grid's own order: on 2 threads the partition, the
+  // permuted matrix and the factor are those of the grid numbering (up to the order of the entries
+  // within a row, i.e. round-off), so are the iterations, fewer than the level sets' that a
+  // shuffled numbering falls back to; one thread solves the shuffled matrix in its own order and
+  // ignores the hint.
+  const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 5);
+  const int n = static_cast<int>(system.A.rows());
+  std::vector<int> position(static_cast<std::size_t>(n));
+  std::iota(position.begin(), position.end(), 0);
+  std::shuffle(position.begin(), position.end(), std::mt19937(5));
+  const SparseMatrix shuffled = renumbered(system.A, position);
+  const Eigen::VectorXd b = random_vector(n, 7);
+  Eigen::VectorXd shuffled_b(n);
+  for (int i = 0; i < n; ++i)
+    shuffled_b[position[i]] = b[i];
+  const int saved = omp_get_max_threads();
+  const int threads = GENERATE(1, 2);
+  omp_set_num_threads(threads);
+  LinearSolverSettings settings;
+  settings.name = "pcg_block_mic";
+  settings.tolerance = 1e-10;
+  auto solve = [&](const SparseMatrix& A, const Eigen::VectorXd& rhs, std::span<const int> order,
+                   Eigen::VectorXd& x) {
+    auto solver = make_linear_solver(settings);
+    solver->compute(A, MatrixSymmetry::symmetric, order);
+    x = Eigen::VectorXd::Zero(n);
+    return solver->solve(rhs, x);
+  };
+  Eigen::VectorXd own, hinted, plain;
+  const SolveResult in_grid = solve(system.A, b, {}, own);
+  const SolveResult told = solve(shuffled, shuffled_b, position, hinted);
+  const SolveResult not_told = solve(shuffled, shuffled_b, {}, plain);
+  omp_set_num_threads(saved);
+  INFO(threads << " threads: " << in_grid.iterations << " iterations in the grid order, "
+               << told.iterations << " told it, " << not_told.iterations << " not told");
+  REQUIRE(told.converged);
+  REQUIRE(not_told.converged);
+  if (threads == 1) {
+    CHECK(told.iterations == not_told.iterations);
+    CHECK(hinted == plain);
+  } else {
+    CHECK(told.iterations == in_grid.iterations);
+    CHECK(told.iterations < not_told.iterations); // 16 against 31
+    for (int i = 0; i < n; ++i)
+      REQUIRE(hinted[position[i]] == Approx(own[i]).epsilon(1e-12));
+  }
 }

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace mpslab;
@@ -61,6 +62,12 @@ TEST_CASE("EMPS step with grains: pcg_symmetrised_mic matches BiCGSTAB-ILUT", "[
       // with e_grain / e_fluid = (5 l0 / l0)^2.
       const PpeSystem& system = cg.last_system();
       REQUIRE(system.symmetry == MatrixSymmetry::general);
+      // The lattice order the solver is told lists every row once.
+      std::vector<int> listed = system.lattice_order;
+      std::sort(listed.begin(), listed.end());
+      REQUIRE(listed.size() == system.particle_of.size());
+      for (std::size_t row = 0; row < listed.size(); ++row)
+        CHECK(listed[row] == static_cast<int>(row));
       CHECK(matrix_asymmetry(system.A) > 1e-3);
       RowSymmetrisation symmetrisation;
       REQUIRE(symmetrisation.find(system.A));
