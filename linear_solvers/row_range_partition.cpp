@@ -8,6 +8,11 @@
 #include <vector>
 
 namespace mpslab {
+namespace {
+
+constexpr int max_passes = 4; // of the interiors' cuts
+
+} // namespace
 
 int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& partition,
                             std::span<const int> order) {
@@ -35,12 +40,12 @@ int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& part
         position[order[at]] = at;
   }
   // lowest_at, the smallest position of a column of the row at position at (at itself when it has
-  // no entry before it).
+  // no entry before it), and the row's entries, entries_at (the work of its product and sweeps).
   const int* outer = A.outerIndexPtr();
   const int* column = A.innerIndexPtr();
   const int* count = A.isCompressed() ? nullptr : A.innerNonZeroPtr();
   const int* place = position.empty() ? nullptr : position.data();
-  std::vector<int> lowest(static_cast<std::size_t>(n));
+  std::vector<int> lowest(static_cast<std::size_t>(n)), entries(static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
   for (int at = 0; at < n; ++at) {
     const int i = place ? order[at] : at;
@@ -49,26 +54,46 @@ int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& part
     for (int p = outer[i]; p < end; ++p)
       low = std::min(low, place ? place[column[p]] : column[p]);
     lowest[at] = low;
+    entries[at] = end - outer[i];
   }
-  // The cuts, twice: equal ranges, then ranges with equal interiors.
-  std::vector<std::int64_t> cut(static_cast<std::size_t>(parts) + 1);
+  // The cuts: first ranges of equal entries.
+  std::vector<std::int64_t> cut(static_cast<std::size_t>(parts) + 1, n);
   std::vector<int> separator_of(static_cast<std::size_t>(parts), 0);
-  for (int b = 0; b <= parts; ++b)
-    cut[b] = static_cast<std::int64_t>(n) * b / parts;
+  std::int64_t total = 0;
+  for (int at = 0; at < n; ++at)
+    total += entries[at];
+  cut[0] = 0;
+  std::int64_t before = 0; // the entries of rows 0 .. at - 1
+  for (int at = 0, b = 1; at < n && b < parts; before += entries[at++])
+    while (b < parts && before * parts >= total * b)
+      cut[b++] = at;
+  // Then the interiors' cuts for the separator of the cuts before, until that separator's
+  // entries repeat (the last part takes what the others leave, which the separator's change
+  // would otherwise unbalance); at most a few passes of O(n).
   int separator = 0;
-  for (int pass = 0; pass < 2; ++pass) {
+  std::int64_t separator_entries = -1;
+  for (int pass = 0;; ++pass) {
     separator = 0;
+    std::int64_t now = 0;
     for (int b = 0; b < parts; ++b) {
       separator_of[b] = 0;
-      for (std::int64_t i = cut[b]; i < cut[b + 1]; ++i)
-        separator_of[b] += lowest[i] < cut[b];
+      for (std::int64_t at = cut[b]; at < cut[b + 1]; ++at)
+        if (lowest[at] < cut[b]) {
+          ++separator_of[b];
+          now += entries[at];
+        }
       separator += separator_of[b];
     }
-    if (pass == 1)
+    if (now == separator_entries || pass == max_passes)
       break;
-    const std::int64_t interior = (n - separator) / parts;
-    for (int b = 0; b + 1 < parts; ++b)
-      cut[b + 1] = std::min<std::int64_t>(n, cut[b] + interior + separator_of[b]);
+    separator_entries = now;
+    const std::int64_t interior = (total - separator_entries) / parts;
+    for (int b = 0; b + 1 < parts; ++b) {
+      std::int64_t at = cut[b], held = 0;
+      for (; at < n && held < interior; ++at)
+        held += lowest[at] >= cut[b] ? entries[at] : 0;
+      cut[b + 1] = at;
+    }
   }
   // The interiors in row order, then the separator in row order.
   partition.part_start.assign(static_cast<std::size_t>(parts) + 1, 0);

@@ -4,17 +4,20 @@
 //
 //   part b is rows cut_b .. cut_{b+1} - 1; row i of part b joins the separator when it has a column
 //   below cut_b (it is adjacent to a row of an earlier part), i.e. when lowest_i < cut_b with
-//   lowest_i the smallest column of row i; the cuts are set twice, first equal, then so that the
-//   interiors (the rows left once the separator rows are taken out) are equal.
+//   lowest_i the smallest column of row i; the cuts are set first so that the parts hold equal
+//   numbers of matrix entries, then (until the separator's entries repeat, at most 4 passes) so
+//   that the interiors (the rows left once the separator rows are taken out) do: the entries are
+//   the work of the products and the sweeps, and the PPE's rows differ in them (a wall or surface
+//   row has fewer neighbours than an inner fluid row).
 //
 // For a pattern that is structurally symmetric no two interiors are then adjacent, as for the
-// level sets. It needs no serial search: one parallel pass finds lowest_i, and the cuts take O(n).
-// Its separator is short when the order is spatially coherent. The PPE's row numbering is (the
-// particle order: rows of the initial fluid column, which the flow deforms but does not shuffle),
-// and its lattice order (ppe_system.hpp order_in_lattice) more so, with ranges that are horizontal
-// slabs of the domain: on 2 threads in the textbook dam break, 75 separator rows of 3,833 against
-// 250 in the row numbering. An order without such coherence gives a large separator, which runs on
-// one thread: partition_for_sweeps then uses the level sets.
+// level sets. It needs no serial search: one parallel pass finds lowest_i, and each pass of the
+// cuts takes O(n). Its separator is short when the order is spatially coherent. The PPE's row
+// numbering is (the particle order: rows of the initial fluid column, which the flow deforms but
+// does not shuffle), and its lattice order (ppe_system.hpp order_in_lattice) more so, with ranges
+// that are horizontal slabs of the domain: on 2 threads in the textbook dam break, 75 separator
+// rows of 3,833 against 250 in the row numbering. An order without such coherence gives a large
+// separator, which runs on one thread: partition_for_sweeps then uses the level sets.
 #pragma once
 
 #include "linear_solvers/level_set_partition.hpp"

@@ -35,7 +35,7 @@ SparseMatrix renumbered(const SparseMatrix& A, const std::vector<int>& position)
 
 } // namespace
 
-TEST_CASE("row-range partition: every row once and interiors never coupled and equal",
+TEST_CASE("row-range partition: every row once and interiors never coupled and of equal entries",
           "[linear_solvers]") {
   const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 5);
   const SparseMatrix& A = system.A;
@@ -67,16 +67,26 @@ TEST_CASE("row-range partition: every row once and interiors never coupled and e
     CHECK(separator == 0);
   else
     CHECK(separator < n / 8); // about one grid row per cut of the 40-wide mask
+  // Equal interiors in entries, up to one row's.
+  auto entries = [&](int i) { return A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i]; };
+  int widest = 0;
+  for (int i = 0; i < n; ++i)
+    widest = std::max(widest, entries(i));
+  std::vector<int> held(static_cast<std::size_t>(parts), 0);
+  for (int b = 0; b < parts; ++b)
+    for (int at = partition.part_start[b]; at < partition.part_start[b + 1]; ++at)
+      held[b] += entries(partition.rows[at]);
   for (int b = 1; b < parts; ++b) {
-    const int size = partition.part_start[b + 1] - partition.part_start[b];
-    CHECK(std::abs(size - partition.part_start[1]) <= separator / parts + 1);
+    INFO("part " << b << " of " << parts << ", separator " << separator);
+    CHECK(std::abs(held[b] - held[0]) <= widest);
   }
 }
 
 TEST_CASE("row-range partition of a grid: the separator is the grid row after each cut",
           "[linear_solvers]") {
   // The 5-point Laplacian of an nx x ny grid numbered row by row: with the cuts at c_b, the rows
-  // c_b .. c_b + nx - 1 have their lower neighbour (i - nx) below the cut and nothing else does.
+  // c_b .. c_b + nx - 1 have their lower neighbour (i - nx) below the cut and nothing else does;
+  // the cuts make the interiors' entries equal.
   const int nx = 7, ny = 12, n = nx * ny, parts = GENERATE(2, 3);
   std::vector<Eigen::Triplet<double, int>> entries;
   for (int i = 0; i < n; ++i) {
@@ -94,22 +104,38 @@ TEST_CASE("row-range partition of a grid: the separator is the grid row after ea
   A.makeCompressed();
   RowPartition partition;
   REQUIRE(partition_by_row_ranges(A, parts, partition) == nx * (parts - 1));
-  // Equal interiors of (n - separator) / parts rows: part 0 has no separator rows, the later ones
-  // nx each, so the cuts are at b interior + (b - 1) nx.
-  const int interior = (n - nx * (parts - 1)) / parts;
-  auto cut = [&](int b) { return b == 0 ? 0 : (b == parts ? n : b * interior + (b - 1) * nx); };
+  // Part b > 0 starts at its cut c_b, its first separator row; its separator is exactly the nx
+  // rows c_b .. c_b + nx - 1, and the interiors are the ranges between, in row order.
+  const int interiors = partition.part_start[parts];
+  std::vector<int> cut(static_cast<std::size_t>(parts) + 1, n);
+  cut[0] = 0;
+  for (int b = 1; b < parts; ++b)
+    cut[b] = partition.rows[interiors + (b - 1) * nx];
   std::vector<int> expected_interiors, expected_separator;
+  std::vector<int> interior_entries;
   for (int b = 0; b < parts; ++b) {
-    const int from = b == 0 ? 0 : cut(b) + nx, to = cut(b + 1);
-    for (int i = cut(b); i < from; ++i)
+    const int from = b == 0 ? 0 : cut[b] + nx, to = cut[b + 1];
+    for (int i = cut[b]; i < from; ++i)
       expected_separator.push_back(i);
-    for (int i = from; i < to; ++i)
+    int held = 0;
+    for (int i = from; i < to; ++i) {
       expected_interiors.push_back(i);
+      held += A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
+    }
     CHECK(partition.part_start[b + 1] - partition.part_start[b] == to - from);
+    interior_entries.push_back(held);
   }
   std::vector<int> expected = expected_interiors;
   expected.insert(expected.end(), expected_separator.begin(), expected_separator.end());
   CHECK(partition.rows == expected);
+  // The interiors hold equal entries, up to one row's (at most 5); the bottom boundary's rows
+  // have fewer, so with 3 parts the first interior has more rows than the middle one.
+  INFO("interior rows " << partition.part_start[1] << ", "
+                        << partition.part_start[2] - partition.part_start[1]);
+  for (int b = 1; b < parts; ++b)
+    CHECK(std::abs(interior_entries[b] - interior_entries[0]) <= 5);
+  if (parts == 3)
+    CHECK(partition.part_start[1] > partition.part_start[2] - partition.part_start[1]);
 }
 
 TEST_CASE(
