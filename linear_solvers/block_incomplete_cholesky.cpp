@@ -171,15 +171,26 @@ double BlockIncompleteCholesky::apply(const double* r, double* z) const {
 }
 
 double BlockIncompleteCholesky::apply_in_team(const double* r, double* z) const {
-  // The interiors in parallel (block b on thread b of a team of blocks() threads), the separator
-  // (last, coupled to all of them) on thread 0.
+  forward_in_team(r, z);
+#pragma omp barrier
+  return finish_in_team(r, z);
+}
+
+void BlockIncompleteCholesky::forward_in_team(const double* r, double* z) const {
+  // The interiors in parallel: block b on thread b of a team of blocks() threads.
+  const int nb = blocks();
+  const int t = omp_get_thread_num(), team = omp_get_num_threads();
+  for (int b = t; b < nb; b += team)
+    forward(partition_.part_start[b], partition_.part_start[b + 1], r, z);
+}
+
+double BlockIncompleteCholesky::finish_in_team(const double* r, double* z) const {
+  // The separator (last, coupled to all the interiors) on thread 0, then the interiors' backward
+  // sweeps in parallel.
   const int nb = blocks();
   const int t = omp_get_thread_num(), team = omp_get_num_threads();
   const auto& start = partition_.part_start;
   const int n = static_cast<int>(partition_.rows.size());
-  for (int b = t; b < nb; b += team)
-    forward(start[b], start[b + 1], r, z);
-#pragma omp barrier
   if (t == 0) {
     forward(start[nb], n, r, z);
     backward(start[nb], n, z);

@@ -52,6 +52,12 @@ public:
   // The same, called by every thread of an enclosing OpenMP team of blocks() threads (thread b
   // sweeps block b, thread 0 the separator; three barriers); every thread gets r . z.
   double apply_in_team(const double* r, double* z) const;
+  // apply_in_team in two halves, for a caller that fuses work into the first: forward_in_team
+  // sweeps this thread's interiors forward (block b on thread b; no barrier: it reads r only on
+  // those rows), and after a barrier of the team finish_in_team sweeps the separator, then the
+  // interiors backward (two barriers), and returns r . z.
+  void forward_in_team(const double* r, double* z) const;
+  double finish_in_team(const double* r, double* z) const;
 
   int blocks() const { return partition_.parts(); }
   const RowPartition& partition() const { return partition_; }

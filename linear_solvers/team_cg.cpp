@@ -63,18 +63,26 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
       for (int i = s_lo; i < s_hi; ++i)
         f(i);
     };
+    // Thread t sweeps block t forward when the team has a thread per block (its rows of r are
+    // then its own); otherwise a barrier comes first.
+    const bool own_blocks = team == blocks;
     double rz = M.apply_in_team(r, z);
     project(t);
-    for_mine([&](int i) { p[i] = z[i]; });
-#pragma omp barrier
+    double beta = 0.0;
     for (int k = 1; k <= budget; ++k) {
+      // p = z + beta p and q = A p = A z + beta q in one pass (A z reads z, complete since the
+      // last barrier, rather than the p other threads are writing): no barrier between them.
       double s = 0.0;
+      const bool first = k == 1;
       for_mine([&](int i) {
         double qi = 0.0;
         for (int e = outer[i]; e < outer[i + 1]; ++e)
-          qi += value[e] * p[column[e]];
+          qi += value[e] * z[column[e]];
+        const double pi = first ? z[i] : z[i] + beta * p[i];
+        qi = first ? qi : qi + beta * q[i];
+        p[i] = pi;
         q[i] = qi;
-        s += p[i] * qi;
+        s += pi * qi;
       });
       pq_part[t].value = s;
 #pragma omp barrier
@@ -93,6 +101,11 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
         s += oi * oi;
       });
       rr_part[t].value = s;
+      // The forward sweeps of the next z before the convergence test: one barrier for both.
+      if (!own_blocks) {
+#pragma omp barrier
+      }
+      M.forward_in_team(r, z);
 #pragma omp barrier
       const double rr = total(rr_part);
       if (std::sqrt(rr) <= target || !std::isfinite(rr)) {
@@ -100,12 +113,10 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
           done = k;
         break;
       }
-      const double rz_new = M.apply_in_team(r, z);
+      const double rz_new = M.finish_in_team(r, z);
       project(t);
-      const double beta = rz_new / rz;
+      beta = rz_new / rz;
       rz = rz_new;
-      for_mine([&](int i) { p[i] = z[i] + beta * p[i]; });
-#pragma omp barrier
     }
   }
   return done;

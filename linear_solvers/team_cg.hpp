@@ -1,19 +1,25 @@
 // The iteration of mpslab's preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003,
 // alg. 9.1) in one OpenMP parallel region per call, for pcg_block_mic (pcg_block_mic.cpp):
 //
-//   z = M^{-1} r,  p = z;  repeat  q = A p,  alpha = (r.z) / (p.q),  x += alpha p,  r -= alpha q,
-//   stop if ||r||_s <= target,  z = M^{-1} r,  beta = (r.z)_new / (r.z),  p = z + beta p
+//   z = M^{-1} r,  p = z,  q = A z;  repeat  alpha = (r.z) / (p.q),  x += alpha p,  r -= alpha q,
+//   stop if ||r||_s <= target,  z = M^{-1} r,  beta = (r.z)_new / (r.z),  p = z + beta p,
+//   q = A z + beta q
 //
 // with M the block DIC of block_incomplete_cholesky.hpp and ||r||_s = sqrt(sum_i (s_i r_i)^2) (s_i
-// = 1, or 1 / e_i for a row-scaled system). Thread b of a team of M.blocks() threads owns the rows
-// of block b's interior plus an equal slice of the separator, for every vector update and row of
-// q = A p; A and every vector are expected in the partition's sweep order (interiors as contiguous
-// row ranges, permute_symmetrically), so each thread streams its own block of memory. Dot products
-// are summed per thread in row order and the partial sums added in thread order (every thread
-// adds them itself, so all take the same branch): the result depends on the thread count only,
-// and on one thread the arithmetic is that of a serial loop. Six barriers an iteration, no
-// atomics (seven with a deflation, cluster_deflation.hpp). ordered_sum is the same fixed-order sum
-// for the solver's one-off sums (||b||, the true residual).
+// = 1, or 1 / e_i for a row-scaled system). q = A z + beta q is A p (A is linear) computed from z,
+// which is complete when p is being updated, so p, q and p.q take one pass and no barrier between
+// them (the recurrence drifts from A p by round-off only; the caller's true-residual check stands
+// behind it). Thread b of a team of M.blocks() threads owns the rows of block b's interior plus an
+// equal slice of the separator, for every vector update and row of A z, and sweeps block b's
+// interior forward right after its update of r (its own rows), before the barrier that the
+// convergence test needs anyway; A and every vector are expected in the partition's sweep order
+// (interiors as contiguous row ranges, permute_symmetrically), so each thread streams its own block
+// of memory. Dot products are summed per thread in row order and the partial sums added in thread
+// order (every thread adds them itself, so all take the same branch): the result depends on the
+// thread count only, and on one thread the arithmetic is that of a serial loop. Four barriers an
+// iteration (after p.q, after r.r and the forward sweeps, after the separator, after the backward
+// sweeps), no atomics (five with a deflation, cluster_deflation.hpp). ordered_sum is the same
+// fixed-order sum for the solver's one-off sums (||b||, the true residual).
 #pragma once
 
 #include "linear_solvers/block_incomplete_cholesky.hpp"
