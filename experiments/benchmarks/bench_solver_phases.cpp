@@ -3,11 +3,13 @@
 // preconditioner application, one matrix-vector product and the whole CG from a zero start to ||b -
 // Ax|| / ||b|| <= 1e-8, each on OMP_NUM_THREADS threads (one block per thread; one thread solves
 // the matrix in its own order, as the solver does). The system comes from MPSLAB_PPE_A and
-// MPSLAB_PPE_B (Matrix Market files written by solver.dump_time), e.g. the textbook dam break at
-// 0.15 s:
+// MPSLAB_PPE_B (Matrix Market files written by solver.dump_time), and MPSLAB_PPE_ORDER, the
+// lattice order of the rows that the solver is told (ppe_order.mtx; without it the row ranges are
+// cut in the row numbering), e.g. the textbook dam break at 0.15 s:
 //   build/mpslab run experiments/textbook_dam_break/textbook_dam_break.toml --out /tmp/ppe
 //     --set solver.dump_time=0.15   (one command)
-//   MPSLAB_PPE_A=/tmp/ppe/ppe_A.mtx MPSLAB_PPE_B=/tmp/ppe/ppe_b.mtx OMP_NUM_THREADS=2
+//   MPSLAB_PPE_A=/tmp/ppe/ppe_A.mtx MPSLAB_PPE_B=/tmp/ppe/ppe_b.mtx
+//     MPSLAB_PPE_ORDER=/tmp/ppe/ppe_order.mtx OMP_NUM_THREADS=2
 //     build/benchmarks/bench_solver_phases --benchmark_repetitions=5   (one command)
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 #include "linear_solvers/matrix_market.hpp"
@@ -19,7 +21,9 @@
 
 #include <cstdlib>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 using namespace mpslab;
 
@@ -29,9 +33,14 @@ namespace {
 struct Prepared {
   SparseMatrix A, B;
   Eigen::VectorXd b;
-  RowPartition sweeps;    // of A, as the solver cuts it
+  std::vector<int> order;  // the lattice order, or empty
+  RowPartition sweeps;     // of A, as the solver cuts it
   RowPartition partition; // of B (contiguous)
   const SparseMatrix& solved() const { return partition.parts() > 1 ? B : A; }
+  // As the solver reads it: one thread ignores it.
+  std::span<const int> lattice_order() const {
+    return omp_get_max_threads() > 1 ? std::span<const int>(order) : std::span<const int>();
+  }
 };
 
 const Prepared* system_or_skip(benchmark::State& state) {
@@ -47,7 +56,12 @@ const Prepared* system_or_skip(benchmark::State& state) {
     p.A = read_matrix_market(a).A;
     p.A.makeCompressed();
     const Eigen::VectorXd b_in = read_matrix_market_vector(b);
-    partition_for_sweeps(p.A, omp_get_max_threads(), p.sweeps);
+    if (const char* order = std::getenv("MPSLAB_PPE_ORDER")) {
+      const Eigen::VectorXd listed = read_matrix_market_vector(order);
+      for (Eigen::Index at = 0; at < listed.size(); ++at)
+        p.order.push_back(static_cast<int>(listed[at]));
+    }
+    partition_for_sweeps(p.A, omp_get_max_threads(), p.sweeps, 0.125, p.lattice_order());
     p.b = b_in;
     if (p.sweeps.parts() > 1) {
       permute_symmetrically(p.A, p.sweeps.rows, p.B);
@@ -71,7 +85,7 @@ void partition(benchmark::State& state) {
     return;
   RowPartition out;
   for (auto _ : state)
-    partition_for_sweeps(p->A, omp_get_max_threads(), out);
+    partition_for_sweeps(p->A, omp_get_max_threads(), out, 0.125, p->lattice_order());
 }
 
 void permute(benchmark::State& state) {

@@ -121,6 +121,7 @@ if [[ $SKIP != *solver* ]]; then
   run solver_dump 1 "$TEXTBOOK" --set solver.dump_time=0.15 --set time.end=0.1502
   for t in 1 2; do
     OMP_NUM_THREADS=$t MPSLAB_PPE_A="$OUT/solver_dump/ppe_A.mtx" MPSLAB_PPE_B="$OUT/solver_dump/ppe_b.mtx" \
+      MPSLAB_PPE_ORDER="$OUT/solver_dump/ppe_order.mtx" \
       nice "$(dirname "$MPSLAB")/benchmarks/bench_solver_phases" --benchmark_repetitions=5 \
       --benchmark_report_aggregates_only=true >"$OUT/solver_phases_t$t.txt" 2>&1 ||
       echo "# bench_solver_phases failed (see $OUT/solver_phases_t$t.txt)"

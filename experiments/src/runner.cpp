@@ -231,10 +231,16 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
       alternation.end_step(steps, static_cast<double>(cloud.size()), step.times());
       if (config.solver.dump_time >= 0 && !loop.dumped &&
           t + dt >= config.solver.dump_time - 1e-12) {
-        // The PPE system of this step, for outside tools and the solver tests (Matrix Market).
+        // The PPE system of this step, for outside tools and the solver tests (Matrix Market), and
+        // the lattice order of its rows (0-based row numbers) that the solver was told.
         write_matrix_market(folder + "/ppe_A.mtx", step.last_system().A,
                             step.last_system().symmetry);
         write_matrix_market_vector(folder + "/ppe_b.mtx", step.last_system().b);
+        const auto& order = step.last_system().lattice_order;
+        write_matrix_market_vector(folder + "/ppe_order.mtx",
+                                   Eigen::VectorXi::Map(order.data(), static_cast<Eigen::Index>(
+                                                                          order.size()))
+                                       .cast<double>());
         loop.dumped = true;
       }
       loop.escaped += last.escaped;
