@@ -75,17 +75,22 @@ struct AreaCoveredSurface {
           const ReferenceValues& ref, std::span<const double> /*n*/) const {
     const double l0 = ref.l0;
     const double R = ref.lattice_point_radius(cloud.diameter[i]);
+    const double threshold = c * ref.V0[i];
+    // Every term is >= 0, so the sum can stop once it reaches the threshold: the particle is
+    // interior, whatever the pairs left (the large neighbours' lattice sums are the costly ones).
     double area = 0.0;
     for (const auto& pair : pairs) {
       const double L_j = cloud.diameter[pair.j];
       if (L_j <= 1.5 * l0) {
         area += particle_volume<D>(L_j) * pair.w_n_raw;
-        continue;
+      } else {
+        if (area >= threshold)
+          return false;
+        const auto [sum, count] = covered_lattice_weight<D>(pair.r, L_j, l0, R);
+        area += particle_volume<D>(L_j) / count * sum;
       }
-      const auto [sum, count] = covered_lattice_weight<D>(pair.r, L_j, l0, R);
-      area += particle_volume<D>(L_j) / count * sum;
     }
-    return area < c * ref.V0[i];
+    return area < threshold;
   }
 };
 
