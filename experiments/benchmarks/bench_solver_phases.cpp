@@ -33,8 +33,8 @@ namespace {
 struct Prepared {
   SparseMatrix A, B;
   Eigen::VectorXd b;
-  std::vector<int> order;  // the lattice order, or empty
-  RowPartition sweeps;     // of A, as the solver cuts it
+  std::vector<int> order; // the lattice order, or empty
+  RowPartition sweeps;    // of A, as the solver cuts it
   RowPartition partition; // of B (contiguous)
   const SparseMatrix& solved() const { return partition.parts() > 1 ? B : A; }
   // As the solver reads it: one thread ignores it.

@@ -237,10 +237,10 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder, bo
                             step.last_system().symmetry);
         write_matrix_market_vector(folder + "/ppe_b.mtx", step.last_system().b);
         const auto& order = step.last_system().lattice_order;
-        write_matrix_market_vector(folder + "/ppe_order.mtx",
-                                   Eigen::VectorXi::Map(order.data(), static_cast<Eigen::Index>(
-                                                                          order.size()))
-                                       .cast<double>());
+        write_matrix_market_vector(
+            folder + "/ppe_order.mtx",
+            Eigen::VectorXi::Map(order.data(), static_cast<Eigen::Index>(order.size()))
+                .cast<double>());
         loop.dumped = true;
       }
       loop.escaped += last.escaped;
