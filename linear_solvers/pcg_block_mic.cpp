@@ -14,9 +14,9 @@
 // order of the rows (compute with lattice_order, as the PPE assembly gives it) the row ranges are
 // ranges of that order, whose separator is shorter and whose DIC needs fewer iterations than the
 // row numbering's (textbook dam break on 2 threads: 75 against about 250 separator rows, 20.4
-// against 21.6 iterations). One thread ignores it: permuting costs it about what it saves. Every dot product
-// is summed in a fixed order, so the result depends on the thread count only; one thread solves A
-// itself, in its own order.
+// against 21.6 iterations). One thread ignores it: permuting costs it about what it saves. Every
+// dot product is summed in a fixed order, so the result depends on the thread count only; one
+// thread solves A itself, in its own order.
 //
 // pcg_symmetrised_mic: the same CG for a general matrix that a row scaling makes symmetric (the
 // EMPS PPE, row_symmetrisation.hpp): it runs on S = diag(e) A, S x = diag(e) b (same x), with the
