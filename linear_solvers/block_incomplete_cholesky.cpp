@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace mpslab {
 
@@ -37,14 +38,17 @@ void BlockIncompleteCholesky::factorise(const SparseMatrix& A, const RowPartitio
     own_start_ = {};
     own_column_ = {};
     own_value_ = {};
-    if (all_pivots(omega, true))
+    if (all_pivots(omega, true)) {
+      find_separator_couplings();
       return;
+    }
   }
   position_.resize(static_cast<std::size_t>(n));
   for (int at = 0; at < n; ++at)
     position_[rows[at]] = at;
   copy_in_sweep_order(A);
   all_pivots(omega, false);
+  find_separator_couplings();
 }
 
 bool BlockIncompleteCholesky::all_pivots(double omega, bool check_split) {
@@ -171,41 +175,117 @@ double BlockIncompleteCholesky::apply(const double* r, double* z) const {
 }
 
 double BlockIncompleteCholesky::apply_in_team(const double* r, double* z) const {
-  forward_in_team(r, z);
-#pragma omp barrier
-  return finish_in_team(r, z);
-}
-
-void BlockIncompleteCholesky::forward_in_team(const double* r, double* z) const {
-  // The interiors in parallel: block b on thread b of a team of blocks() threads.
+  // The interiors in parallel, the separator (last, coupled to all of them) on thread 0.
   const int nb = blocks();
-  const int t = omp_get_thread_num(), team = omp_get_num_threads();
-  for (int b = t; b < nb; b += team)
-    forward(partition_.part_start[b], partition_.part_start[b + 1], r, z);
-}
-
-double BlockIncompleteCholesky::finish_in_team(const double* r, double* z) const {
-  // The separator (last, coupled to all the interiors) on thread 0, then the interiors' backward
-  // sweeps in parallel.
-  const int nb = blocks();
-  const int t = omp_get_thread_num(), team = omp_get_num_threads();
+  const auto [first, last] = blocks_of(omp_get_thread_num(), omp_get_num_threads());
   const auto& start = partition_.part_start;
   const int n = static_cast<int>(partition_.rows.size());
-  if (t == 0) {
+  for (int b = first; b < last; ++b)
+    forward(start[b], start[b + 1], r, z);
+#pragma omp barrier
+  if (omp_get_thread_num() == 0) {
     forward(start[nb], n, r, z);
     backward(start[nb], n, z);
     partial_[nb] = dot(start[nb], n, r, z);
   }
 #pragma omp barrier
-  for (int b = t; b < nb; b += team) {
+  for (int b = first; b < last; ++b) {
     backward(start[b], start[b + 1], z);
     partial_[b] = dot(start[b], start[b + 1], r, z);
   }
 #pragma omp barrier
+  return rz_after_barrier();
+}
+
+namespace {
+
+// Waits until a flag reaches the generation (acquire: what was written before it is seen); spins,
+// and yields now and then in case the team has more threads than the machine has cores.
+void wait_for(const std::atomic<long>& flag, long generation) {
+  for (long spins = 1; flag.load(std::memory_order_acquire) < generation; ++spins)
+    if (spins % 4096 == 0)
+      std::this_thread::yield();
+}
+
+} // namespace
+
+void BlockIncompleteCholesky::sweep_in_team(const double* r, double* z, long generation) const {
+  const int nb = blocks();
+  const int t = omp_get_thread_num();
+  const auto [first, last] = blocks_of(t, omp_get_num_threads());
+  const auto& start = partition_.part_start;
+  const int n = static_cast<int>(partition_.rows.size());
+  for (int b = first; b < last; ++b) {
+    forward(start[b], ready_at_[b], r, z);
+    flags_[b].generation.store(generation, std::memory_order_release);
+    forward(ready_at_[b], start[b + 1], r, z);
+  }
+  if (t == 0) {
+    for (int b = 0; b < nb; ++b)
+      wait_for(flags_[b].generation, generation);
+    forward(start[nb], n, r, z);
+    backward(start[nb], n, z);
+    partial_[nb] = dot(start[nb], n, r, z);
+    flags_[nb].generation.store(generation, std::memory_order_release);
+  }
+  for (int b = first; b < last; ++b) {
+    backward(early_from_[b], start[b + 1], z);
+    wait_for(flags_[nb].generation, generation);
+    backward(start[b], early_from_[b], z);
+    partial_[b] = dot(start[b], start[b + 1], r, z);
+  }
+}
+
+double BlockIncompleteCholesky::rz_after_barrier() const {
   double sum = 0.0;
   for (double part : partial_)
     sum += part;
   return sum;
+}
+
+void BlockIncompleteCholesky::reset_flags() const {
+  for (int b = 0; b <= blocks(); ++b)
+    flags_[b].generation.store(0, std::memory_order_relaxed);
+}
+
+void BlockIncompleteCholesky::find_separator_couplings() {
+  const int nb = blocks();
+  const auto& start = partition_.part_start;
+  const int n = static_cast<int>(partition_.rows.size());
+  const int separator = start[nb];
+  ready_at_.assign(start.begin(), start.end() - 1);
+  early_from_.assign(start.begin(), start.end() - 1);
+  flags_ = std::make_unique<Flag[]>(static_cast<std::size_t>(nb) + 1);
+  if (nb == 1)
+    return;
+  // The position of a column: A's own numbering in place, position_ in the copy.
+  const bool in_place = own_start_.empty();
+  auto position = [&](int column) { return in_place ? column : position_[column]; };
+  auto block_of = [&](int at) {
+    return static_cast<int>(std::upper_bound(start.begin(), start.end(), at) - start.begin()) - 1;
+  };
+  // What the separator rows read (and, for a pattern that is not symmetric, are read by).
+  for (int at = separator; at < n; ++at)
+    for (int p = start_[at]; p < start_[at + 1]; ++p) {
+      const int k = position(column_[p]);
+      if (k < separator) {
+        const int b = block_of(k);
+        ready_at_[b] = std::max(ready_at_[b], k + 1);
+        early_from_[b] = std::max(early_from_[b], k + 1);
+      }
+    }
+    // The interior rows whose backward sweep reads the separator (an upper column in it).
+#pragma omp parallel for num_threads(nb) schedule(static, 1)
+  for (int b = 0; b < nb; ++b)
+    for (int at = start[b + 1] - 1; at >= early_from_[b]; --at) {
+      bool reads = false;
+      for (int p = diagonal_at_[at] + 1; p < start_[at + 1]; ++p)
+        reads = reads || position(column_[p]) >= separator;
+      if (reads) {
+        early_from_[b] = at + 1;
+        break;
+      }
+    }
 }
 
 } // namespace mpslab

@@ -22,6 +22,9 @@
 #include "linear_solvers/level_set_partition.hpp"
 #include "linear_solvers/linear_solver.hpp"
 
+#include <atomic>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace mpslab {
@@ -50,14 +53,23 @@ public:
   // z = M^{-1} r, block by block in parallel; returns r . z (summed in block order).
   double apply(const double* r, double* z) const;
   // The same, called by every thread of an enclosing OpenMP team of blocks() threads (thread b
-  // sweeps block b, thread 0 the separator; three barriers); every thread gets r . z.
+  // sweeps the blocks of blocks_of(b), thread 0 the separator; three barriers); every thread gets
+  // r . z.
   double apply_in_team(const double* r, double* z) const;
-  // apply_in_team in two halves, for a caller that fuses work into the first: forward_in_team
-  // sweeps this thread's interiors forward (block b on thread b; no barrier: it reads r only on
-  // those rows), and after a barrier of the team finish_in_team sweeps the separator, then the
-  // interiors backward (two barriers), and returns r . z.
-  void forward_in_team(const double* r, double* z) const;
-  double finish_in_team(const double* r, double* z) const;
+  // The same application with the separator overlapped and no barrier inside, for team_cg: each
+  // thread sweeps its blocks forward and tells thread 0 (a flag per block) once the rows that the
+  // separator reads are done; thread 0 then sweeps the separator and tells the others, who have
+  // meanwhile swept backward the rows of theirs that read nothing of the separator. The team
+  // needs one barrier after it, then rz_after_barrier() is r . z. `generation` numbers the calls
+  // (1, 2, ... after reset_flags(), which is called outside the parallel region).
+  void sweep_in_team(const double* r, double* z, long generation) const;
+  double rz_after_barrier() const;
+  void reset_flags() const;
+  // The blocks of thread t of a team: [first, last), contiguous.
+  std::pair<int, int> blocks_of(int t, int team) const {
+    const int nb = blocks();
+    return {t * nb / team, (t + 1) * nb / team};
+  }
 
   int blocks() const { return partition_.parts(); }
   const RowPartition& partition() const { return partition_; }
@@ -96,6 +108,14 @@ private:
   std::vector<double> inverse_diagonal_; // 1 / d_i
   std::vector<double> upper_;            // u_i (set-up only; kept to reuse the memory)
   mutable std::vector<double> partial_;
+  // Per block b: the separator's sweeps read z of its rows before ready_at_[b] only, and its rows
+  // from early_from_[b] on read nothing of the separator's z (and are not read by it).
+  void find_separator_couplings();
+  std::vector<int> ready_at_, early_from_;
+  struct alignas(64) Flag { // one cache line each
+    std::atomic<long> generation{0};
+  };
+  std::unique_ptr<Flag[]> flags_; // blocks() + 1: each block's forward sweep, then the separator's
 };
 
 } // namespace mpslab

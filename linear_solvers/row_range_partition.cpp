@@ -87,10 +87,15 @@ int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& part
     if (now == separator_entries || pass == max_passes)
       break;
     separator_entries = now;
-    const std::int64_t interior = (total - separator_entries) / parts;
+    // Each thread's load is total / parts entries: part 0's interior and the separator (its
+    // thread sweeps the separator and owns its rows in the CG, team_cg.hpp), each other part's
+    // interior.
+    // The cuts follow the running sum, so that no cut's overshoot (less than one row) adds up.
+    std::int64_t held = 0; // the interiors' entries before the cut
     for (int b = 0; b + 1 < parts; ++b) {
-      std::int64_t at = cut[b], held = 0;
-      for (; at < n && held < interior; ++at)
+      const std::int64_t target = total * (b + 1) / parts - separator_entries;
+      std::int64_t at = cut[b];
+      for (; at < n && held < target; ++at)
         held += lowest[at] >= cut[b] ? entries[at] : 0;
       cut[b + 1] = at;
     }

@@ -6,9 +6,11 @@
 //   below cut_b (it is adjacent to a row of an earlier part), i.e. when lowest_i < cut_b with
 //   lowest_i the smallest column of row i; the cuts are set first so that the parts hold equal
 //   numbers of matrix entries, then (until the separator's entries repeat, at most 4 passes) so
-//   that the interiors (the rows left once the separator rows are taken out) do: the entries are
-//   the work of the products and the sweeps, and the PPE's rows differ in them (a wall or surface
-//   row has fewer neighbours than an inner fluid row).
+//   that every part's interior (the rows left once the separator rows are taken out) holds 1 /
+//   parts of the entries, part 0's less the separator's, which part 0's thread sweeps and owns
+//   in the CG (team_cg.hpp): the entries are the work of the products and the sweeps, and the
+//   PPE's rows differ in them (a wall or surface row has fewer neighbours than an inner fluid
+//   row).
 //
 // For a pattern that is structurally symmetric no two interiors are then adjacent, as for the
 // level sets. It needs no serial search: one parallel pass finds lowest_i, and each pass of the

@@ -39,16 +39,15 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
   std::vector<Partial> pq_part(static_cast<std::size_t>(blocks)),
       rr_part(static_cast<std::size_t>(blocks));
   int done = budget;
+  M.reset_flags();
 #pragma omp parallel num_threads(blocks)
   {
-    // This thread's rows: its block's interior, then its slice of the separator.
+    // This thread's rows: its blocks' interiors, and thread 0 the separator too.
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    const int separator = start[blocks];
-    const int lo = start[t * blocks / team], hi = start[(t + 1) * blocks / team];
-    const int s_lo = separator + static_cast<int>(static_cast<long>(n - separator) * t / team);
-    const int s_hi =
-        separator + static_cast<int>(static_cast<long>(n - separator) * (t + 1) / team);
-    // z -= Z E^{-1} W^T z (z complete after apply_in_team's last barrier); r.z stays that of the
+    const auto [first, last] = M.blocks_of(t, team);
+    const int lo = start[first], hi = start[last];
+    const int s_lo = t == 0 ? start[blocks] : n, s_hi = n;
+    // z -= Z E^{-1} W^T z (z complete after the barrier after the sweeps); r.z stays that of the
     // unprojected z (Saad et al. 2000, alg. 2.1).
     auto project = [&](int thread) {
       if (!deflation)
@@ -63,23 +62,23 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
       for (int i = s_lo; i < s_hi; ++i)
         f(i);
     };
-    // Thread t sweeps block t forward when the team has a thread per block (its rows of r are
-    // then its own); otherwise a barrier comes first.
-    const bool own_blocks = team == blocks;
-    double rz = M.apply_in_team(r, z);
+    long generation = 0; // the same count on every thread: the sweeps' flags
+    M.sweep_in_team(r, z, ++generation);
+#pragma omp barrier
+    double rz = M.rz_after_barrier();
     project(t);
     double beta = 0.0;
     for (int k = 1; k <= budget; ++k) {
       // p = z + beta p and q = A p = A z + beta q in one pass (A z reads z, complete since the
       // last barrier, rather than the p other threads are writing): no barrier between them.
       double s = 0.0;
-      const bool first = k == 1;
+      const bool first_iteration = k == 1;
       for_mine([&](int i) {
         double qi = 0.0;
         for (int e = outer[i]; e < outer[i + 1]; ++e)
           qi += value[e] * z[column[e]];
-        const double pi = first ? z[i] : z[i] + beta * p[i];
-        qi = first ? qi : qi + beta * q[i];
+        const double pi = first_iteration ? z[i] : z[i] + beta * p[i];
+        qi = first_iteration ? qi : qi + beta * q[i];
         p[i] = pi;
         q[i] = qi;
         s += pi * qi;
@@ -101,11 +100,14 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
         s += oi * oi;
       });
       rr_part[t].value = s;
-      // The forward sweeps of the next z before the convergence test: one barrier for both.
-      if (!own_blocks) {
-#pragma omp barrier
+      // The next z (each thread's sweeps read r on its own rows only), then one barrier for the
+      // convergence test and r.z both; a converged iteration's z is not used (a team of one
+      // tests before it, with no barrier to wait for).
+      if (team == 1 && (std::sqrt(s) <= target || !std::isfinite(s))) {
+        done = k;
+        break;
       }
-      M.forward_in_team(r, z);
+      M.sweep_in_team(r, z, ++generation);
 #pragma omp barrier
       const double rr = total(rr_part);
       if (std::sqrt(rr) <= target || !std::isfinite(rr)) {
@@ -113,7 +115,7 @@ int team_cg(const SparseMatrix& A, const BlockIncompleteCholesky& M, const doubl
           done = k;
         break;
       }
-      const double rz_new = M.finish_in_team(r, z);
+      const double rz_new = M.rz_after_barrier();
       project(t);
       beta = rz_new / rz;
       rz = rz_new;

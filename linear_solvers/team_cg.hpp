@@ -9,17 +9,20 @@
 // = 1, or 1 / e_i for a row-scaled system). q = A z + beta q is A p (A is linear) computed from z,
 // which is complete when p is being updated, so p, q and p.q take one pass and no barrier between
 // them (the recurrence drifts from A p by round-off only; the caller's true-residual check stands
-// behind it). Thread b of a team of M.blocks() threads owns the rows of block b's interior plus an
-// equal slice of the separator, for every vector update and row of A z, and sweeps block b's
-// interior forward right after its update of r (its own rows), before the barrier that the
-// convergence test needs anyway; A and every vector are expected in the partition's sweep order
-// (interiors as contiguous row ranges, permute_symmetrically), so each thread streams its own block
-// of memory. Dot products are summed per thread in row order and the partial sums added in thread
-// order (every thread adds them itself, so all take the same branch): the result depends on the
-// thread count only, and on one thread the arithmetic is that of a serial loop. Four barriers an
-// iteration (after p.q, after r.r and the forward sweeps, after the separator, after the backward
-// sweeps), no atomics (five with a deflation, cluster_deflation.hpp). ordered_sum is the same
-// fixed-order sum for the solver's one-off sums (||b||, the true residual).
+// behind it). Thread t of the team owns the rows of its blocks' interiors (blocks_of), thread 0
+// the separator's too, for every vector update and row of A z: the row-range partition gives each
+// thread an equal load that way, part 0 less the separator (row_range_partition.hpp). Each thread
+// sweeps its blocks right after its update of r (its own rows), with the separator overlapped
+// (BlockIncompleteCholesky::sweep_in_team: flags, no barrier), and the convergence test waits for
+// the barrier after the sweeps, which r.z needs anyway (a converged iteration's z is not used; a
+// team of one tests first). Two barriers an iteration (three with a deflation,
+// cluster_deflation.hpp), no atomics in the loops. A and every vector are expected in the
+// partition's sweep order (interiors as contiguous row ranges, permute_symmetrically), so each
+// thread streams its own block of memory. Dot products are summed per thread in row order and the
+// partial sums added in thread order (every thread adds them itself, so all take the same branch):
+// the result depends on the thread count only, and on one thread the arithmetic is that of a
+// serial loop. ordered_sum is the same fixed-order sum for the solver's one-off sums (||b||, the
+// true residual).
 #pragma once
 
 #include "linear_solvers/block_incomplete_cholesky.hpp"

@@ -35,7 +35,7 @@ SparseMatrix renumbered(const SparseMatrix& A, const std::vector<int>& position)
 
 } // namespace
 
-TEST_CASE("row-range partition: every row once and interiors never coupled and of equal entries",
+TEST_CASE("row-range partition: every row once and interiors never coupled and of equal loads",
           "[linear_solvers]") {
   const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 5);
   const SparseMatrix& A = system.A;
@@ -67,18 +67,21 @@ TEST_CASE("row-range partition: every row once and interiors never coupled and o
     CHECK(separator == 0);
   else
     CHECK(separator < n / 8); // about one grid row per cut of the 40-wide mask
-  // Equal interiors in entries, up to one row's.
+  // Equal loads in entries, each within one row's of its share (so two within two rows'): each
+  // interior, with the separator added to part 0's (its thread sweeps it).
   auto entries = [&](int i) { return A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i]; };
   int widest = 0;
   for (int i = 0; i < n; ++i)
     widest = std::max(widest, entries(i));
-  std::vector<int> held(static_cast<std::size_t>(parts), 0);
+  std::vector<int> load(static_cast<std::size_t>(parts), 0);
   for (int b = 0; b < parts; ++b)
     for (int at = partition.part_start[b]; at < partition.part_start[b + 1]; ++at)
-      held[b] += entries(partition.rows[at]);
+      load[b] += entries(partition.rows[at]);
+  for (int at = partition.part_start[parts]; at < n; ++at)
+    load[0] += entries(partition.rows[at]);
   for (int b = 1; b < parts; ++b) {
     INFO("part " << b << " of " << parts << ", separator " << separator);
-    CHECK(std::abs(held[b] - held[0]) <= widest);
+    CHECK(std::abs(load[b] - load[0]) <= 2 * widest);
   }
 }
 
@@ -86,7 +89,7 @@ TEST_CASE("row-range partition of a grid: the separator is the grid row after ea
           "[linear_solvers]") {
   // The 5-point Laplacian of an nx x ny grid numbered row by row: with the cuts at c_b, the rows
   // c_b .. c_b + nx - 1 have their lower neighbour (i - nx) below the cut and nothing else does;
-  // the cuts make the interiors' entries equal.
+  // the cuts make the loads equal in entries (the first part's thread takes the separator).
   const int nx = 7, ny = 12, n = nx * ny, parts = GENERATE(2, 3);
   std::vector<Eigen::Triplet<double, int>> entries;
   for (int i = 0; i < n; ++i) {
@@ -128,14 +131,15 @@ TEST_CASE("row-range partition of a grid: the separator is the grid row after ea
   std::vector<int> expected = expected_interiors;
   expected.insert(expected.end(), expected_separator.begin(), expected_separator.end());
   CHECK(partition.rows == expected);
-  // The interiors hold equal entries, up to one row's (at most 5); the bottom boundary's rows
-  // have fewer, so with 3 parts the first interior has more rows than the middle one.
+  // The loads are equal, each within one row's entries (at most 5) of its share: each interior,
+  // with the separator (full grid rows of 5 entries, 4 at the two ends) added to the first; so
+  // the first interior has fewer rows than the second.
+  const int separator_entries = (parts - 1) * (5 * nx - 2);
   INFO("interior rows " << partition.part_start[1] << ", "
                         << partition.part_start[2] - partition.part_start[1]);
   for (int b = 1; b < parts; ++b)
-    CHECK(std::abs(interior_entries[b] - interior_entries[0]) <= 5);
-  if (parts == 3)
-    CHECK(partition.part_start[1] > partition.part_start[2] - partition.part_start[1]);
+    CHECK(std::abs(interior_entries[b] - (interior_entries[0] + separator_entries)) <= 10);
+  CHECK(partition.part_start[1] < partition.part_start[2] - partition.part_start[1]);
 }
 
 TEST_CASE(

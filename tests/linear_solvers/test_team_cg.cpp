@@ -1,0 +1,126 @@
+// The CG iteration of pcg_block_mic (team_cg.hpp) and its overlapped preconditioner sweeps
+// (block_incomplete_cholesky.hpp sweep_in_team): the overlapped sweeps give the barrier version's
+// z and r.z bit for bit, in place and in the copy; a team with fewer threads than blocks still
+// solves; and repeated 2-thread solves are bit-identical (the sweeps' flags leave no race).
+#include "linear_solvers/block_incomplete_cholesky.hpp"
+#include "linear_solvers/row_range_partition.hpp"
+#include "linear_solvers/team_cg.hpp"
+#include "tests/linear_solvers/ppe_test_matrices.hpp"
+
+#include <Eigen/SparseLU>
+#include <catch2/catch.hpp>
+#include <omp.h>
+
+using namespace mpslab;
+using namespace mpslab::test;
+
+namespace {
+
+constexpr double omega = 0.95;
+
+// z = M^{-1} r by the overlapped sweeps on a team of M.blocks() threads; returns r . z.
+double overlapped(const BlockIncompleteCholesky& M, const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+  z.setZero(r.size());
+  double rz = 0.0;
+  M.reset_flags();
+#pragma omp parallel num_threads(M.blocks())
+  {
+    M.sweep_in_team(r.data(), z.data(), 1);
+#pragma omp barrier
+    if (omp_get_thread_num() == 0)
+      rz = M.rz_after_barrier();
+  }
+  return rz;
+}
+
+// CG from zero to 1e-10 ||b|| on A in the partition's sweep order.
+struct Solved {
+  Eigen::VectorXd x;
+  int iterations;
+};
+Solved solve(const SparseMatrix& A, const BlockIncompleteCholesky& M, const Eigen::VectorXd& b) {
+  const Eigen::Index n = b.size();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), r = b, z(n), p(n), q(n);
+  const int iterations = team_cg(A, M, nullptr, {x.data(), r.data(), z.data(), p.data(), q.data()},
+                                 1e-10 * b.norm(), 1000);
+  return {x, iterations};
+}
+
+} // namespace
+
+TEST_CASE("block DIC: the overlapped sweeps give the barrier version's z bit for bit",
+          "[linear_solvers]") {
+  const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 9);
+  const int n = static_cast<int>(system.A.rows());
+  const int blocks = GENERATE(2, 3, 4);
+  RowPartition partition;
+  partition_for_sweeps(system.A, blocks, partition);
+  SparseMatrix B;
+  permute_symmetrically(system.A, partition.rows, B);
+  const Eigen::VectorXd r = random_vector(n, 13);
+  // In place (B in the sweep order, contiguous parts) and in the copy (A with the partition).
+  for (const bool in_place : {true, false}) {
+    BlockIncompleteCholesky M;
+    if (in_place)
+      M.factorise(B, contiguous(partition), omega);
+    else
+      M.factorise(system.A, partition, omega);
+    Eigen::VectorXd with_barriers(n), without(n);
+    const double rz = M.apply(r.data(), with_barriers.data());
+    INFO(blocks << " blocks, " << (in_place ? "in place" : "copy"));
+    CHECK(overlapped(M, r, without) == rz);
+    CHECK(without == with_barriers);
+  }
+}
+
+TEST_CASE("team_cg: fewer threads than blocks, and repeated 2-thread solves bit for bit",
+          "[linear_solvers]") {
+  const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 4);
+  const int n = static_cast<int>(system.A.rows());
+  const Eigen::VectorXd b = random_vector(n, 21);
+  Eigen::SparseLU<SparseMatrix> lu(system.A);
+  const Eigen::VectorXd exact = lu.solve(b);
+  RowPartition partition;
+  partition_for_sweeps(system.A, 3, partition);
+  SparseMatrix B;
+  permute_symmetrically(system.A, partition.rows, B);
+  Eigen::VectorXd b_swept(n);
+  for (int at = 0; at < n; ++at)
+    b_swept[at] = b[partition.rows[at]];
+  BlockIncompleteCholesky M;
+  M.factorise(B, contiguous(partition), omega);
+  auto check = [&](const Solved& s) {
+    Eigen::VectorXd x(n);
+    for (int at = 0; at < n; ++at)
+      x[partition.rows[at]] = s.x[at];
+    CHECK((system.A * x - b).norm() <= 1e-10 * b.norm() * (1.0 + 1e-6));
+    CHECK((x - exact).norm() <= 1e-6 * exact.norm());
+  };
+  const Solved own_team = solve(B, M, b_swept); // 3 threads for 3 blocks
+  check(own_team);
+  // Inside a parallel region (no nesting) team_cg's region has one thread for the 3 blocks.
+  Solved one_thread{};
+#pragma omp parallel num_threads(2)
+  {
+    if (omp_get_thread_num() == 0)
+      one_thread = solve(B, M, b_swept);
+  }
+  check(one_thread);
+  CHECK(std::abs(one_thread.iterations - own_team.iterations) <= 1); // dot products' round-off
+  // 2 blocks on 2 threads, ten times: the same bits every time.
+  RowPartition halves;
+  partition_for_sweeps(system.A, 2, halves);
+  SparseMatrix B2;
+  permute_symmetrically(system.A, halves.rows, B2);
+  Eigen::VectorXd b2(n);
+  for (int at = 0; at < n; ++at)
+    b2[at] = b[halves.rows[at]];
+  BlockIncompleteCholesky M2;
+  M2.factorise(B2, contiguous(halves), omega);
+  const Solved first = solve(B2, M2, b2);
+  for (int k = 0; k < 10; ++k) {
+    const Solved again = solve(B2, M2, b2);
+    REQUIRE(again.iterations == first.iterations);
+    REQUIRE(again.x == first.x);
+  }
+}
