@@ -1,40 +1,35 @@
 // The unknowns of the PPE (ppe_system.hpp): the test of each particle is a parallel loop over its
-// pairs, the numbering in particle order a serial pass over the flags, the lattice order two
-// serial counting-sort passes over the unknowns.
+// pairs, the numbering in particle order a serial pass over the flags, the lattice order a parallel
+// pass for the bins and two serial counting-sort passes over the unknowns.
 #include "methods/ppe_system.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 namespace mpslab {
 namespace {
 
-// Sorts `rows` (particles) stably by the bin floor((x_a - origin) / width) of axis a, one
-// counting pass: O(rows + bins).
-void sort_by_bin(const ParticleCloud<2>& cloud, int a, double origin, double width, int bins,
-                 std::vector<int>& rows, std::vector<int>& scratch, std::vector<int>& count) {
-  const double per_width = 1.0 / width;
-  auto bin = [&](int i) {
-    const double at =
-        std::floor((cloud.position[static_cast<std::size_t>(i)][a] - origin) * per_width);
-    return static_cast<int>(std::clamp(at, 0.0, static_cast<double>(bins - 1)));
-  };
+// Sorts `order` (indices into key) stably by key, one counting pass: O(order + bins).
+void sort_by_key(const std::vector<int>& key, int bins, std::vector<int>& order,
+                 std::vector<int>& scratch, std::vector<int>& count) {
   count.assign(static_cast<std::size_t>(bins) + 1, 0);
-  for (int i : rows)
-    ++count[bin(i) + 1];
+  for (int k : order)
+    ++count[key[k] + 1];
   for (int b = 0; b < bins; ++b)
     count[b + 1] += count[b];
-  scratch.resize(rows.size());
-  for (int i : rows)
-    scratch[count[bin(i)]++] = i;
-  rows.swap(scratch);
+  scratch.resize(order.size());
+  for (int k : order)
+    scratch[count[key[k]]++] = k;
+  order.swap(scratch);
 }
 
 } // namespace
 
 void order_in_lattice(const ParticleCloud<2>& cloud, std::vector<int>& rows) {
-  if (rows.size() < 2)
+  const std::size_t m = rows.size();
+  if (m < 2)
     return;
   double h = std::numeric_limits<double>::infinity();
   Vec<2> low = cloud.position[static_cast<std::size_t>(rows[0])], high = low;
@@ -44,16 +39,35 @@ void order_in_lattice(const ParticleCloud<2>& cloud, std::vector<int>& rows) {
     low = low.cwiseMin(cloud.position[at]);
     high = high.cwiseMax(cloud.position[at]);
   }
-  std::vector<int> scratch, count;
-  const double most_bins = 4.0 * static_cast<double>(rows.size()) + 16.0;
-  for (int a : {0, 1}) { // x, then (stably) y: rows of bins bottom-up, each left to right
-    // Bins from half a width below the lowest centre: a lattice of spacing h has its centres in
-    // the middle of the bins, not on their edges.
+  // Each particle's bin on both axes (a parallel loop: the floors are the costly part), then two
+  // counting passes: x, then (stably) y, i.e. rows of bins bottom-up, each left to right. The bins
+  // start half a width below the lowest centre, so a lattice of spacing h has its centres in the
+  // middle of the bins, not on their edges.
+  const double most_bins = 4.0 * static_cast<double>(m) + 16.0;
+  std::array<double, 2> origin{}, per_width{};
+  std::array<int, 2> bins{};
+  for (int a : {0, 1}) {
     const double width = std::max(h, (high[a] - low[a]) / most_bins);
-    const double origin = low[a] - 0.5 * width;
-    const int bins = static_cast<int>(std::floor((high[a] - origin) / width)) + 1;
-    sort_by_bin(cloud, a, origin, width, bins, rows, scratch, count);
+    origin[a] = low[a] - 0.5 * width;
+    per_width[a] = 1.0 / width;
+    bins[a] = static_cast<int>(std::floor((high[a] - origin[a]) * per_width[a])) + 1;
   }
+  std::array<std::vector<int>, 2> key{std::vector<int>(m), std::vector<int>(m)};
+  for_each_particle(m, [&](std::size_t k) {
+    const Vec<2>& x = cloud.position[static_cast<std::size_t>(rows[k])];
+    for (int a : {0, 1}) {
+      const double at = std::floor((x[a] - origin[a]) * per_width[a]);
+      key[a][k] = static_cast<int>(std::clamp(at, 0.0, static_cast<double>(bins[a] - 1)));
+    }
+  });
+  std::vector<int> order(m), scratch, count;
+  for (std::size_t k = 0; k < m; ++k)
+    order[k] = static_cast<int>(k);
+  for (int a : {0, 1})
+    sort_by_key(key[a], bins[a], order, scratch, count);
+  for (std::size_t k = 0; k < m; ++k)
+    scratch[k] = rows[static_cast<std::size_t>(order[k])];
+  rows.swap(scratch);
 }
 
 void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
