@@ -33,6 +33,14 @@ SparseMatrix renumbered(const SparseMatrix& A, const std::vector<int>& position)
   return B;
 }
 
+// A random permutation of 0 .. n - 1 (new row = position[old row]).
+std::vector<int> shuffled_positions(int n, unsigned seed) {
+  std::vector<int> position(static_cast<std::size_t>(n));
+  std::iota(position.begin(), position.end(), 0);
+  std::shuffle(position.begin(), position.end(), std::mt19937(seed));
+  return position;
+}
+
 } // namespace
 
 TEST_CASE("row-range partition: every row once and interiors never coupled and of equal loads",
@@ -149,9 +157,7 @@ TEST_CASE(
   const int n = static_cast<int>(system.A.rows());
   RowPartition ranges;
   CHECK(partition_for_sweeps(system.A, 2, ranges));
-  std::vector<int> position(static_cast<std::size_t>(n));
-  std::iota(position.begin(), position.end(), 0);
-  std::shuffle(position.begin(), position.end(), std::mt19937(11));
+  const std::vector<int> position = shuffled_positions(n, 11);
   const SparseMatrix shuffled = renumbered(system.A, position);
   RowPartition fallback, level_sets;
   CHECK(partition_by_row_ranges(shuffled, 2, fallback) > n / 4);
@@ -191,9 +197,7 @@ TEST_CASE("row-range partition in a given order: the ranges of the order, mapped
   // partition is A's own, row for row.
   const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 5);
   const int n = static_cast<int>(system.A.rows());
-  std::vector<int> position(static_cast<std::size_t>(n));
-  std::iota(position.begin(), position.end(), 0);
-  std::shuffle(position.begin(), position.end(), std::mt19937(3));
+  const std::vector<int> position = shuffled_positions(n, 3);
   const SparseMatrix shuffled = renumbered(system.A, position);
   const int parts = GENERATE(1, 2, 3);
   RowPartition own, ordered;
@@ -221,9 +225,7 @@ TEST_CASE("pcg_block_mic told a lattice order solves as on the matrix numbered i
   // ignores the hint.
   const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 5);
   const int n = static_cast<int>(system.A.rows());
-  std::vector<int> position(static_cast<std::size_t>(n));
-  std::iota(position.begin(), position.end(), 0);
-  std::shuffle(position.begin(), position.end(), std::mt19937(5));
+  const std::vector<int> position = shuffled_positions(n, 5);
   const SparseMatrix shuffled = renumbered(system.A, position);
   const Eigen::VectorXd b = random_vector(n, 7);
   Eigen::VectorXd shuffled_b(n);

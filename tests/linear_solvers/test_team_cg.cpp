@@ -46,6 +46,22 @@ Solved solve(const SparseMatrix& A, const BlockIncompleteCholesky& M, const Eige
   return {x, iterations};
 }
 
+// A and b in the sweep order of `blocks` row ranges, with the block DIC of that order.
+struct Swept {
+  RowPartition partition; // of A
+  SparseMatrix B;         // P A P^T
+  Eigen::VectorXd b;      // P b
+  BlockIncompleteCholesky M;
+};
+void sweep_order(const SparseMatrix& A, const Eigen::VectorXd& b, int blocks, Swept& out) {
+  partition_for_sweeps(A, blocks, out.partition);
+  permute_symmetrically(A, out.partition.rows, out.B);
+  out.b.resize(b.size());
+  for (Eigen::Index at = 0; at < b.size(); ++at)
+    out.b[at] = b[out.partition.rows[static_cast<std::size_t>(at)]];
+  out.M.factorise(out.B, contiguous(out.partition), omega);
+}
+
 } // namespace
 
 TEST_CASE("block DIC: the overlapped sweeps give the barrier version's z bit for bit",
@@ -80,46 +96,32 @@ TEST_CASE("team_cg: fewer threads than blocks, and repeated 2-thread solves bit 
   const Eigen::VectorXd b = random_vector(n, 21);
   Eigen::SparseLU<SparseMatrix> lu(system.A);
   const Eigen::VectorXd exact = lu.solve(b);
-  RowPartition partition;
-  partition_for_sweeps(system.A, 3, partition);
-  SparseMatrix B;
-  permute_symmetrically(system.A, partition.rows, B);
-  Eigen::VectorXd b_swept(n);
-  for (int at = 0; at < n; ++at)
-    b_swept[at] = b[partition.rows[at]];
-  BlockIncompleteCholesky M;
-  M.factorise(B, contiguous(partition), omega);
+  Swept three;
+  sweep_order(system.A, b, 3, three);
   auto check = [&](const Solved& s) {
     Eigen::VectorXd x(n);
     for (int at = 0; at < n; ++at)
-      x[partition.rows[at]] = s.x[at];
+      x[three.partition.rows[at]] = s.x[at];
     CHECK((system.A * x - b).norm() <= 1e-10 * b.norm() * (1.0 + 1e-6));
     CHECK((x - exact).norm() <= 1e-6 * exact.norm());
   };
-  const Solved own_team = solve(B, M, b_swept); // 3 threads for 3 blocks
+  const Solved own_team = solve(three.B, three.M, three.b); // 3 threads for 3 blocks
   check(own_team);
   // Inside a parallel region (no nesting) team_cg's region has one thread for the 3 blocks.
   Solved one_thread{};
 #pragma omp parallel num_threads(2)
   {
     if (omp_get_thread_num() == 0)
-      one_thread = solve(B, M, b_swept);
+      one_thread = solve(three.B, three.M, three.b);
   }
   check(one_thread);
   CHECK(std::abs(one_thread.iterations - own_team.iterations) <= 1); // dot products' round-off
   // 2 blocks on 2 threads, ten times: the same bits every time.
-  RowPartition halves;
-  partition_for_sweeps(system.A, 2, halves);
-  SparseMatrix B2;
-  permute_symmetrically(system.A, halves.rows, B2);
-  Eigen::VectorXd b2(n);
-  for (int at = 0; at < n; ++at)
-    b2[at] = b[halves.rows[at]];
-  BlockIncompleteCholesky M2;
-  M2.factorise(B2, contiguous(halves), omega);
-  const Solved first = solve(B2, M2, b2);
+  Swept two;
+  sweep_order(system.A, b, 2, two);
+  const Solved first = solve(two.B, two.M, two.b);
   for (int k = 0; k < 10; ++k) {
-    const Solved again = solve(B2, M2, b2);
+    const Solved again = solve(two.B, two.M, two.b);
     REQUIRE(again.iterations == first.iterations);
     REQUIRE(again.x == first.x);
   }
