@@ -13,8 +13,8 @@
 // and of the matrix, and the iteration runs in one parallel region (team_cg.hpp); told a lattice
 // order of the rows (compute with lattice_order, as the PPE assembly gives it) the row ranges are
 // ranges of that order, whose separator is shorter and whose DIC needs fewer iterations than the
-// row numbering's (textbook dam break on 2 threads: 75 against about 250 separator rows, 20.4
-// against 21.6 iterations). One thread ignores it: permuting costs it about what it saves. Every
+// row numbering's (textbook dam break on 2 threads: 75 against about 260 separator rows, 20.6
+// against 22.2 iterations). One thread ignores it: permuting costs it about what it saves. Every
 // dot product is summed in a fixed order, so the result depends on the thread count only; one
 // thread solves A itself, in its own order.
 //

@@ -18,7 +18,7 @@
 // numbering is (the particle order: rows of the initial fluid column, which the flow deforms but
 // does not shuffle), and its lattice order (ppe_system.hpp order_in_lattice) more so, with ranges
 // that are horizontal slabs of the domain: on 2 threads in the textbook dam break, 75 separator
-// rows of 3,833 against 250 in the row numbering. An order without such coherence gives a large
+// rows of 3,833 against 260 in the row numbering. An order without such coherence gives a large
 // separator, which runs on one thread: partition_for_sweeps then uses the level sets.
 #pragma once
 
