@@ -265,7 +265,7 @@ void BlockIncompleteCholesky::find_separator_couplings() {
     return static_cast<int>(std::upper_bound(start.begin(), start.end(), at) - start.begin()) - 1;
   };
   // What the separator rows read (and, for a pattern that is not symmetric, are read by).
-  for (int at = separator; at < n; ++at)
+  for (int at = separator; at < n; ++at) {
     for (int p = start_[at]; p < start_[at + 1]; ++p) {
       const int k = position(column_[p]);
       if (k < separator) {
@@ -274,7 +274,8 @@ void BlockIncompleteCholesky::find_separator_couplings() {
         early_from_[b] = std::max(early_from_[b], k + 1);
       }
     }
-    // The interior rows whose backward sweep reads the separator (an upper column in it).
+  }
+  // The interior rows whose backward sweep reads the separator (an upper column in it).
 #pragma omp parallel for num_threads(nb) schedule(static, 1)
   for (int b = 0; b < nb; ++b)
     for (int at = start[b + 1] - 1; at >= early_from_[b]; --at) {

@@ -47,7 +47,14 @@ void order_in_lattice(const ParticleCloud<2>& cloud, std::vector<int>& rows) {
   std::array<double, 2> origin{}, per_width{};
   std::array<int, 2> bins{};
   for (int a : {0, 1}) {
-    const double width = std::max(h, (high[a] - low[a]) / most_bins);
+    const double extent = high[a] - low[a];
+    if (!std::isfinite(extent) || !(h > 0.0)) { // a blown-up cloud: one bin (the given order)
+      origin[a] = 0.0;
+      per_width[a] = 0.0;
+      bins[a] = 1;
+      continue;
+    }
+    const double width = std::max(h, extent / most_bins);
     origin[a] = low[a] - 0.5 * width;
     per_width[a] = 1.0 / width;
     bins[a] = static_cast<int>(std::floor((high[a] - origin[a]) * per_width[a])) + 1;
@@ -57,7 +64,8 @@ void order_in_lattice(const ParticleCloud<2>& cloud, std::vector<int>& rows) {
     const Vec<2>& x = cloud.position[static_cast<std::size_t>(rows[k])];
     for (int a : {0, 1}) {
       const double at = std::floor((x[a] - origin[a]) * per_width[a]);
-      key[a][k] = static_cast<int>(std::clamp(at, 0.0, static_cast<double>(bins[a] - 1)));
+      // (a NaN goes to bin 0)
+      key[a][k] = !(at > 0.0) ? 0 : at >= bins[a] - 1 ? bins[a] - 1 : static_cast<int>(at);
     }
   });
   std::vector<int> order(m), scratch, count;

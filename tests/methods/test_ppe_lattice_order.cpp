@@ -1,11 +1,13 @@
 // The lattice order of the PPE unknowns (methods/ppe_system.hpp order_in_lattice): rows of bins of
 // the smallest diameter bottom-up, left to right within a row, whatever order the particles come
-// in; a far particle coarsens the bins instead of allocating O(extent / h) of them.
+// in; a far particle coarsens the bins instead of allocating O(extent / h) of them, and a
+// non-finite position leaves every particle in the order once.
 #include "methods/ppe_system.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -85,4 +87,20 @@ TEST_CASE("order_in_lattice: a far particle coarsens the bins and the rows stay 
     const std::size_t site_k = k < static_cast<std::size_t>(nx) ? k : k - 1;
     CHECK(row_of_site(rows[k]) == static_cast<int>(site_k) / nx);
   }
+}
+
+TEST_CASE("order_in_lattice: a cloud with a non-finite position keeps every particle once",
+          "[methods]") {
+  std::vector<int> at;
+  ParticleCloud<2> cloud = shuffled_lattice(4, 3, at);
+  const double bad =
+      GENERATE(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity());
+  cloud.position[5].x() = bad;
+  std::vector<int> rows(cloud.size());
+  std::iota(rows.begin(), rows.end(), 0);
+  order_in_lattice(cloud, rows);
+  std::vector<int> sorted = rows;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+    CHECK(sorted[k] == static_cast<int>(k));
 }
