@@ -89,8 +89,8 @@ int partition_by_row_ranges(const SparseMatrix& A, int parts, RowPartition& part
     separator_entries = now;
     // Each thread's load is total / parts entries: part 0's interior and the separator (its
     // thread sweeps the separator and owns its rows in the CG, team_cg.hpp), each other part's
-    // interior.
-    // The cuts follow the running sum, so that no cut's overshoot (less than one row) adds up.
+    // interior; the cuts follow the running sum, so that no cut's overshoot (less than one row)
+    // adds up.
     std::int64_t held = 0; // the interiors' entries before the cut
     for (int b = 0; b + 1 < parts; ++b) {
       const std::int64_t target = total * (b + 1) / parts - separator_entries;
