@@ -165,36 +165,15 @@ double BlockIncompleteCholesky::dot(int lo, int hi, const double* r, const doubl
 
 double BlockIncompleteCholesky::apply(const double* r, double* z) const {
   double sum = 0.0;
+  reset_flags();
 #pragma omp parallel num_threads(blocks())
   {
-    const double rz = apply_in_team(r, z);
+    sweep_in_team(r, z, 1);
+#pragma omp barrier
     if (omp_get_thread_num() == 0)
-      sum = rz;
+      sum = rz_after_barrier();
   }
   return sum;
-}
-
-double BlockIncompleteCholesky::apply_in_team(const double* r, double* z) const {
-  // The interiors in parallel, the separator (last, coupled to all of them) on thread 0.
-  const int nb = blocks();
-  const auto [first, last] = blocks_of(omp_get_thread_num(), omp_get_num_threads());
-  const auto& start = partition_.part_start;
-  const int n = static_cast<int>(partition_.rows.size());
-  for (int b = first; b < last; ++b)
-    forward(start[b], start[b + 1], r, z);
-#pragma omp barrier
-  if (omp_get_thread_num() == 0) {
-    forward(start[nb], n, r, z);
-    backward(start[nb], n, z);
-    partial_[nb] = dot(start[nb], n, r, z);
-  }
-#pragma omp barrier
-  for (int b = first; b < last; ++b) {
-    backward(start[b], start[b + 1], z);
-    partial_[b] = dot(start[b], start[b + 1], r, z);
-  }
-#pragma omp barrier
-  return rz_after_barrier();
 }
 
 namespace {

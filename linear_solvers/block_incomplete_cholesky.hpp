@@ -50,13 +50,11 @@ public:
   // The same on a given partition of the rows (row_range_partition.hpp, level_set_partition.hpp).
   void factorise(const SparseMatrix& A, const RowPartition& partition, double omega);
 
-  // z = M^{-1} r, block by block in parallel; returns r . z (summed in block order).
+  // z = M^{-1} r, block by block in parallel (sweep_in_team on a team of its own); returns r . z
+  // (summed in block order).
   double apply(const double* r, double* z) const;
-  // The same, called by every thread of an enclosing OpenMP team of blocks() threads (thread b
-  // sweeps the blocks of blocks_of(b), thread 0 the separator; three barriers); every thread gets
-  // r . z.
-  double apply_in_team(const double* r, double* z) const;
-  // The same application with the separator overlapped and no barrier inside, for team_cg: each
+  // The same, called by every thread of an enclosing OpenMP team, for team_cg: the separator
+  // overlapped and no barrier inside. Each
   // thread sweeps its blocks forward and tells thread 0 (a flag per block) once the rows that the
   // separator reads are done; thread 0 then sweeps the separator and tells the others, who have
   // meanwhile swept backward the rows of theirs that read nothing of the separator. The team

@@ -1,7 +1,7 @@
 // The CG iteration of pcg_block_mic (team_cg.hpp) and its overlapped preconditioner sweeps
-// (block_incomplete_cholesky.hpp sweep_in_team): the overlapped sweeps give the barrier version's
-// z and r.z bit for bit, in place and in the copy; a team with fewer threads than blocks still
-// solves; and repeated 2-thread solves are bit-identical (the sweeps' flags leave no race).
+// (block_incomplete_cholesky.hpp sweep_in_team): the overlapped sweeps give one thread's z and r.z
+// bit for bit, in place and in the copy; a team with fewer threads than blocks still solves; and
+// repeated 2-thread solves are bit-identical (the sweeps' flags leave no race).
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 #include "linear_solvers/row_range_partition.hpp"
 #include "linear_solvers/team_cg.hpp"
@@ -17,21 +17,6 @@ using namespace mpslab::test;
 namespace {
 
 constexpr double omega = 0.95;
-
-// z = M^{-1} r by the overlapped sweeps on a team of M.blocks() threads; returns r . z.
-double overlapped(const BlockIncompleteCholesky& M, const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-  z.setZero(r.size());
-  double rz = 0.0;
-  M.reset_flags();
-#pragma omp parallel num_threads(M.blocks())
-  {
-    M.sweep_in_team(r.data(), z.data(), 1);
-#pragma omp barrier
-    if (omp_get_thread_num() == 0)
-      rz = M.rz_after_barrier();
-  }
-  return rz;
-}
 
 // CG from zero to 1e-10 ||b|| on A in the partition's sweep order.
 struct Solved {
@@ -64,8 +49,7 @@ void sweep_order(const SparseMatrix& A, const Eigen::VectorXd& b, int blocks, Sw
 
 } // namespace
 
-TEST_CASE("block DIC: the overlapped sweeps give the barrier version's z bit for bit",
-          "[linear_solvers]") {
+TEST_CASE("block DIC: the overlapped sweeps give one thread's z bit for bit", "[linear_solvers]") {
   const auto system = make_ppe_test_matrix(PpeKind::classic, 40, 30, 9);
   const int n = static_cast<int>(system.A.rows());
   const int blocks = GENERATE(2, 3, 4);
@@ -81,11 +65,18 @@ TEST_CASE("block DIC: the overlapped sweeps give the barrier version's z bit for
       M.factorise(B, contiguous(partition), omega);
     else
       M.factorise(system.A, partition, omega);
-    Eigen::VectorXd with_barriers(n), without(n);
-    const double rz = M.apply(r.data(), with_barriers.data());
+    // One thread (apply inside a parallel region: no nesting) sweeps every block, then the
+    // separator, then every block backward, with nothing to overlap.
+    Eigen::VectorXd one_thread(n), team(n);
+    double rz_one = 0.0;
+#pragma omp parallel num_threads(2)
+    {
+      if (omp_get_thread_num() == 0)
+        rz_one = M.apply(r.data(), one_thread.data());
+    }
     INFO(blocks << " blocks, " << (in_place ? "in place" : "copy"));
-    CHECK(overlapped(M, r, without) == rz);
-    CHECK(without == with_barriers);
+    CHECK(M.apply(r.data(), team.data()) == rz_one);
+    CHECK(team == one_thread);
   }
 }
 
