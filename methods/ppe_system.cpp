@@ -27,22 +27,25 @@ void sort_by_key(const std::vector<int>& key, int bins, std::vector<int>& order,
 
 } // namespace
 
-void order_in_lattice(const ParticleCloud<2>& cloud, std::vector<int>& rows) {
-  const std::size_t m = rows.size();
+std::vector<int> order_in_lattice(const ParticleCloud<2>& cloud, std::span<const int> particles) {
+  const std::size_t m = particles.size();
+  std::vector<int> order(m), scratch, count;
+  for (std::size_t k = 0; k < m; ++k)
+    order[k] = static_cast<int>(k);
   if (m < 2)
-    return;
+    return order;
   double h = std::numeric_limits<double>::infinity();
-  Vec<2> low = cloud.position[static_cast<std::size_t>(rows[0])], high = low;
-  for (int i : rows) {
+  Vec<2> low = cloud.position[static_cast<std::size_t>(particles[0])], high = low;
+  for (int i : particles) {
     const auto at = static_cast<std::size_t>(i);
     h = std::min(h, cloud.diameter[at]);
     low = low.cwiseMin(cloud.position[at]);
     high = high.cwiseMax(cloud.position[at]);
   }
   // Each particle's bin on both axes (a parallel loop: the floors are the costly part), then two
-  // counting passes: x, then (stably) y, i.e. rows of bins bottom-up, each left to right. The bins
-  // start half a width below the lowest centre, so a lattice of spacing h has its centres in the
-  // middle of the bins, not on their edges.
+  // counting passes: x, then (stably) y, i.e. particles of bins bottom-up, each left to right. The
+  // bins start half a width below the lowest centre, so a lattice of spacing h has its centres in
+  // the middle of the bins, not on their edges.
   const double most_bins = 4.0 * static_cast<double>(m) + 16.0;
   std::array<double, 2> origin{}, per_width{};
   std::array<int, 2> bins{};
@@ -61,21 +64,16 @@ void order_in_lattice(const ParticleCloud<2>& cloud, std::vector<int>& rows) {
   }
   std::array<std::vector<int>, 2> key{std::vector<int>(m), std::vector<int>(m)};
   for_each_particle(m, [&](std::size_t k) {
-    const Vec<2>& x = cloud.position[static_cast<std::size_t>(rows[k])];
+    const Vec<2>& x = cloud.position[static_cast<std::size_t>(particles[k])];
     for (int a : {0, 1}) {
       const double at = std::floor((x[a] - origin[a]) * per_width[a]);
       // (a NaN goes to bin 0)
       key[a][k] = !(at > 0.0) ? 0 : at >= bins[a] - 1 ? bins[a] - 1 : static_cast<int>(at);
     }
   });
-  std::vector<int> order(m), scratch, count;
-  for (std::size_t k = 0; k < m; ++k)
-    order[k] = static_cast<int>(k);
   for (int a : {0, 1})
     sort_by_key(key[a], bins[a], order, scratch, count);
-  for (std::size_t k = 0; k < m; ++k)
-    scratch[k] = rows[static_cast<std::size_t>(order[k])];
-  rows.swap(scratch);
+  return order;
 }
 
 void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
@@ -100,10 +98,7 @@ void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& 
       system.row_of[i] = static_cast<int>(system.particle_of.size());
       system.particle_of.push_back(static_cast<int>(i));
     }
-  system.lattice_order = system.particle_of;
-  order_in_lattice(cloud, system.lattice_order);
-  for (int& at : system.lattice_order)
-    at = system.row_of[static_cast<std::size_t>(at)];
+  system.lattice_order = order_in_lattice(cloud, system.particle_of); // positions = rows
 }
 
 } // namespace mpslab

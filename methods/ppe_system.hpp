@@ -39,14 +39,15 @@ struct PpeSystem {
   MatrixSymmetry symmetry = MatrixSymmetry::general;
 };
 
-// Sorts particles (indices into the cloud) stably in the lattice order of their positions: by rows
+// The order of a list of particles (indices into the cloud) sorted stably in the lattice order of
+// their positions, as positions in the list (order[k] is the k-th in lattice order): by rows
 // of bins of height h = the smallest diameter among them, bottom-up, and by bins of width h left to
 // right within a row (at most 4 n + 16 bins an axis, so a far particle coarsens the bins instead
 // of making O(extent / h) of them). That is the natural ordering of a grid for the incomplete
 // Cholesky preconditioners, which need fewer iterations in it than in the particle order once the
 // flow has deformed the particles' rows, and row ranges in it are horizontal slabs of the domain
 // with short cuts between them (row_range_partition.hpp).
-void order_in_lattice(const ParticleCloud<2>& cloud, std::vector<int>& rows);
+std::vector<int> order_in_lattice(const ParticleCloud<2>& cloud, std::span<const int> particles);
 
 // A pair that enters row i: a Laplacian neighbour, not dummy, and not a solid face seen from a
 // fluid row (face empty: no faces).

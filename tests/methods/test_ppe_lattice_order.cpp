@@ -49,7 +49,7 @@ TEST_CASE("order_in_lattice: rows bottom-up and left to right whatever the parti
   cloud.add(ParticleKind::soil, 3 * h, 2650.0, Vec<2>(4.45 * h, 2.55 * h));
   std::vector<int> rows(cloud.size());
   std::iota(rows.begin(), rows.end(), 0);
-  order_in_lattice(cloud, rows);
+  rows = order_in_lattice(cloud, rows); // positions in 0 .. n - 1 are the particles
   // The bins start half a spacing below the lowest centre (0.3 .. 0.7 h), so each site is at
   // least 0.1 h inside its own bin: the order is the sites' row-major order, with the grain after
   // the site of its bin (the given order within a bin).
@@ -70,7 +70,7 @@ TEST_CASE("order_in_lattice: a far particle coarsens the bins and the rows stay 
   cloud.add(ParticleKind::fluid, h, 1000.0, Vec<2>(1e7 * h, 0.5 * h)); // 10^7 bins wide
   std::vector<int> rows(cloud.size());
   std::iota(rows.begin(), rows.end(), 0);
-  order_in_lattice(cloud, rows);
+  rows = order_in_lattice(cloud, rows); // positions in 0 .. n - 1 are the particles
   // x has coarse bins now (all the lattice in the first), y its bins of h: the bottom row's six
   // sites in any order, then the far particle, then each row above.
   auto row_of_site = [&](int particle) {
@@ -98,7 +98,7 @@ TEST_CASE("order_in_lattice: a cloud with a non-finite position keeps every part
   cloud.position[5].x() = bad;
   std::vector<int> rows(cloud.size());
   std::iota(rows.begin(), rows.end(), 0);
-  order_in_lattice(cloud, rows);
+  rows = order_in_lattice(cloud, rows); // positions in 0 .. n - 1 are the particles
   std::vector<int> sorted = rows;
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t k = 0; k < sorted.size(); ++k)
