@@ -89,8 +89,8 @@ public:
     }
     threads_ = omp_get_max_threads();
     RowPartition partition;
-    // One thread solves A in its own order: the permutation to the lattice order costs more than
-    // the iterations it saves there.
+    // One thread solves A in its own order: the permutation to the lattice order costs it about
+    // what the iterations save.
     partition_for_sweeps(*A_, threads_, partition, 0.125,
                          threads_ > 1 ? lattice_order : std::span<const int>());
     order_.clear();

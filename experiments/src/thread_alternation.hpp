@@ -81,12 +81,11 @@ public:
       return nullptr;
     const double us_one = one_.us(), us_all = all_.us();
     std::vector<double> ratio;
-    for (std::size_t k = 0; k < std::min(one_.blocks.size(), all_.blocks.size()); ++k)
-      ratio.push_back(one_.blocks[k].us() / all_.blocks[k].us());
     nlohmann::json block_us_1 = nlohmann::json::array(), block_us_T = nlohmann::json::array();
-    for (std::size_t k = 0; k < ratio.size(); ++k) {
+    for (std::size_t k = 0; k < std::min(one_.blocks.size(), all_.blocks.size()); ++k) {
       block_us_1.push_back(one_.blocks[k].us());
       block_us_T.push_back(all_.blocks[k].us());
+      ratio.push_back(one_.blocks[k].us() / all_.blocks[k].us());
     }
     std::sort(ratio.begin(), ratio.end());
     auto quantile = [&](double q) {
