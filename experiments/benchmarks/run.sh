@@ -22,6 +22,11 @@
 #    ratio to the uniform cloud; then one run each with BENCH_SIZES_FORMER_SOLVER (default eigen_bicgstab_ilut).
 # 4. Solver phases: bench_solver_phases (partition, permutation, DIC set-up, one preconditioner
 #    application, the whole CG) on the textbook case's PPE system dumped at 0.15 s, 1 and 2 threads.
+# 5. Instructions per particle-step (needs valgrind): callgrind counts the instructions of the step loop
+#    alone (MpsStep::advance and SoilCoupling::advance, --toggle-collect) for the four clouds of part 3, the
+#    same 0.05 s, 1 thread, two clouds at a time (about 4 minutes each). A count, not a time: it does not
+#    move with the host, so it resolves the few-% differences between the clouds that timed runs on a
+#    shared machine cannot.
 # Always quote the load average printed at the top: on a shared machine every figure is an upper bound.
 set -euo pipefail
 
@@ -82,30 +87,30 @@ if [[ $SKIP != *scaling* ]]; then
   done
 fi
 
+# Parts 3 and 5: the four clouds with the same EMPS policies and the same solver (set explicitly, whatever the
+# configs say). Part 3: BENCH_SIZES_REPEATS interleaved runs each, then one run each with the former solver.
+# The policy set of non_uniform.toml (session 5: inverse-square Laplacian, area_covered surface, shifting,
+# fluid kept off the soil's surface and out of the wall layer).
+EMPS=(--set policies.radius=averaged --set policies.weight=length_ratio
+  --set policies.gradient=directional --set policies.divergence=directional
+  --set policies.laplacian=inverse_square --set policies.free_surface=area_covered
+  --set policies.constraint=divergence --set policies.shifting=fickian
+  --set policies.collision_soil_ratio=1.0 --set policies.collision_wall_ratio=0.8)
+short=(--set time.end=0.05 --set "output.snapshot_times=[]")
+sizes_cloud() { # sizes_cloud CLOUD SOLVER TAG [RUNNER: run (default) or count_instructions]
+  local config
+  case $1 in
+  uniform_group) config=uniform_group ;;
+  non_uniform) config=non_uniform ;;
+  ratio_10) config=size_ratio_10 ;;
+  water_only) config=non_uniform ;; # the same tank and water without soil: a uniform cloud of 3,258
+  esac
+  local extra=()
+  [[ $1 == water_only ]] && extra=(--set soil.model=none)
+  ${4:-run} "sizes_${1}_$3" 1 "experiments/seed_comparison/$config.toml" "${short[@]}" "${EMPS[@]}" \
+    --set "solver.name=$2" "${extra[@]}"
+}
 if [[ $SKIP != *sizes* ]]; then
-  # All three clouds with the same EMPS policies and the same solver (set explicitly, whatever the configs say);
-  # BENCH_SIZES_REPEATS interleaved runs each, then one run each with the former solver for the ratio.
-  # The policy set of non_uniform.toml (session 5: inverse-square Laplacian, area_covered surface, shifting,
-  # fluid kept off the soil's surface and out of the wall layer).
-  EMPS=(--set policies.radius=averaged --set policies.weight=length_ratio
-    --set policies.gradient=directional --set policies.divergence=directional
-    --set policies.laplacian=inverse_square --set policies.free_surface=area_covered
-    --set policies.constraint=divergence --set policies.shifting=fickian
-    --set policies.collision_soil_ratio=1.0 --set policies.collision_wall_ratio=0.8)
-  short=(--set time.end=0.05 --set "output.snapshot_times=[]")
-  sizes_cloud() { # sizes_cloud CLOUD SOLVER TAG
-    local config
-    case $1 in
-    uniform_group) config=uniform_group ;;
-    non_uniform) config=non_uniform ;;
-    ratio_10) config=size_ratio_10 ;;
-    water_only) config=non_uniform ;; # the same tank and water without soil: a uniform cloud of 3,258
-    esac
-    local extra=()
-    [[ $1 == water_only ]] && extra=(--set soil.model=none)
-    run "sizes_${1}_$3" 1 "experiments/seed_comparison/$config.toml" "${short[@]}" "${EMPS[@]}" \
-      --set "solver.name=$2" "${extra[@]}"
-  }
   for k in $(seq 1 "$SIZES_REPEATS"); do
     for cloud in uniform_group non_uniform ratio_10 water_only; do
       sizes_cloud "$cloud" "$SIZES_SOLVER" "$k"
@@ -114,6 +119,31 @@ if [[ $SKIP != *sizes* ]]; then
   for cloud in uniform_group non_uniform ratio_10; do
     sizes_cloud "$cloud" "$SIZES_FORMER_SOLVER" former
   done
+fi
+
+if [[ $SKIP != *instructions* ]]; then
+  if command -v valgrind >/dev/null; then
+    # count_instructions NAME THREADS ARGS...: as run, under callgrind, counting the step loop only. GOMP_SPINCOUNT
+    # is set so that mpslab does not execute itself again (openmp_wait.hpp) outside valgrind.
+    count_instructions() {
+      local name=$1 threads=$2
+      shift 2
+      rm -rf "${OUT:?}/$name"
+      mkdir -p "$OUT/$name"
+      OMP_NUM_THREADS=$threads GOMP_SPINCOUNT=1000 nice valgrind --tool=callgrind \
+        --toggle-collect='mpslab::MpsStep::advance*' --toggle-collect='mpslab::SoilCoupling::advance*' \
+        --callgrind-out-file="$OUT/$name.callgrind" "$MPSLAB" run "$@" --out "$OUT/$name" \
+        --set output.progress=false >"$OUT/$name.log" 2>&1 || echo "# run $name failed (see $OUT/$name.log)"
+    }
+    sizes_cloud uniform_group "$SIZES_SOLVER" instructions count_instructions &
+    sizes_cloud non_uniform "$SIZES_SOLVER" instructions count_instructions &
+    wait
+    sizes_cloud ratio_10 "$SIZES_SOLVER" instructions count_instructions &
+    sizes_cloud water_only "$SIZES_SOLVER" instructions count_instructions &
+    wait
+  else
+    echo "# valgrind not found: part 5 (instructions per particle-step) left out (apt-get install valgrind)"
+  fi
 fi
 
 if [[ $SKIP != *solver* ]]; then

@@ -4,7 +4,8 @@
   table.py OUT_DIR REPEATS "1e4 1e5 1e6"
 
 Per run folder NAME: NAME/summary.json (timing, counts, ppe), NAME/timeseries.csv (front_x) and NAME.time
-("peak_RSS_kB user_s sys_s" from /usr/bin/time). Medians over the repeats; the exponent is the least-squares slope
+("peak_RSS_kB user_s sys_s" from /usr/bin/time); for the callgrind runs sizes_CLOUD_instructions, NAME.log
+(valgrind's "Collected : N", the step loop's instructions). Medians over the repeats; the exponent is the least-squares slope
 of log(time per step) against log(N); the marginal memory is d(peak RSS)/dN between the two largest N.
 """
 import csv
@@ -157,3 +158,40 @@ if any(sizes_runs(cloud, ["1", "former"]) for _, cloud in sizes):
                   f"({spread}) | {ratio} | {split[0]:.2f} / {split[1]:.2f} / {other:.2f} | "
                   f"{s['ppe']['iterations_mean']:.1f} | {s['ppe']['unknowns_mean'] / s['counts']['total']:.3f} | "
                   f"{s.get('neighbours', {}).get('pairs_per_particle', float('nan')):.2f} | {loop:.2f} / {cpu:.2f} |")
+
+
+def instructions_run(cloud):
+    name = f"sizes_{cloud}_instructions"
+    try:
+        summary = json.loads((OUT / name / "summary.json").read_text())
+        log = (OUT / f"{name}.log").read_text()
+    except (OSError, ValueError):
+        return None
+    counted = [line.split("Collected :")[1] for line in log.splitlines() if "Collected :" in line]
+    if summary.get("status") != "completed" or not counted:
+        return None
+    summary["instructions"] = int(counted[-1].strip().replace(",", ""))
+    return summary
+
+
+counted = {cloud: instructions_run(cloud) for _, cloud in sizes}
+if any(counted.values()):
+    print("\n## Instructions per particle-step (callgrind, counted in the step loop only: MpsStep::advance and "
+          "SoilCoupling::advance; the clouds, policies and 0.05 s of the particle-sizes part, 1 thread)\n")
+    print("| cloud | particles | steps | instructions per particle-step | vs uniform-group | vs water only | "
+          "PPE iterations |")
+    print("|---|---|---|---|---|---|---|")
+
+    def per_particle_step_count(s):
+        return s["instructions"] / (s["steps"] * s["counts"]["total"]) if s else None
+
+    uniform, water = (per_particle_step_count(counted[c]) for c in ("uniform_group", "water_only"))
+    for label, cloud in sizes:
+        s = counted[cloud]
+        if not s:
+            print(f"| {label} | | | failed | | | |")
+            continue
+        ips = per_particle_step_count(s)
+        versus = [f"{ips / ref:.3f}x" if ref else "-" for ref in (uniform, water)]
+        print(f"| {label} | {s['counts']['total']} | {s['steps']} | **{ips:,.0f}** | {versus[0]} | {versus[1]} | "
+              f"{s['ppe']['iterations_mean']:.1f} |")
