@@ -16,6 +16,7 @@
 #include "operators/area_surface.hpp"
 #include "operators/kernel.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <span>
@@ -28,8 +29,10 @@ namespace mpslab {
 // w(|r + a l0|, R), and their number. Only points within R of i are weighed (w is zero beyond), and
 // none when every covered point is beyond R (|r| >= reach l0 + R): the same sum, without the root
 // and division of the zero terms (a 5 l0 grain covers 25 points; a fluid neighbour sees 1-6).
+// Any D, the points in odometer order (a_0 fastest); covered_lattice_weight below is the same sum.
 template <int D>
-std::pair<double, int> covered_lattice_weight(const Vec<D>& r, double L, double l0, double R) {
+std::pair<double, int> covered_lattice_weight_odometer(const Vec<D>& r, double L, double l0,
+                                                       double R) {
   const double reach = 0.5 * (L + l0) / l0 * (1.0 - 1e-9);
   const int k = static_cast<int>(std::floor(reach));
   const bool within = r.norm() < reach * l0 + R;
@@ -62,6 +65,49 @@ std::pair<double, int> covered_lattice_weight(const Vec<D>& r, double L, double 
       break;
   }
   return {sum, count};
+}
+
+// The same sum and count, bit for bit (the same terms in the same order), in 2-D row by row. Row
+// a_1 covers a_0 = -h .. h (h the largest with a_0^2 + a_1^2 < reach^2, found from k down); a row
+// whose |r_1 + a_1 l0| >= R adds nothing, and in the others only the a_0 with |r_0 + a_0 l0|
+// possibly below R are weighed (the range widened by a point on each side, so that rounding never
+// drops a term; each is still tested as above). A fluid particle 4 l0 from a 5 l0 grain weighs one
+// column of 5 points instead of testing 25 (callgrind: README "Performance", session 11).
+template <int D>
+std::pair<double, int> covered_lattice_weight(const Vec<D>& r, double L, double l0, double R) {
+  if constexpr (D != 2) {
+    return covered_lattice_weight_odometer<D>(r, L, l0, R);
+  } else {
+    const double reach = 0.5 * (L + l0) / l0 * (1.0 - 1e-9);
+    const int k = static_cast<int>(std::floor(reach));
+    const bool within = r.norm() < reach * l0 + R;
+    const double R2 = R * R;
+    double sum = 0.0;
+    int count = 0;
+    for (int a1 = -k; a1 <= k; ++a1) {
+      int h = k;
+      while (h >= 0 && static_cast<double>(h) * h + static_cast<double>(a1) * a1 >= reach * reach)
+        --h;
+      if (h < 0)
+        continue;
+      count += 2 * h + 1;
+      const double y = r[1] + a1 * l0;
+      if (!within || y * y >= R2)
+        continue;
+      // |r_0 + a_0 l0| < R  <=>  (-R - r_0) / l0 < a_0 < (R - r_0) / l0
+      const int lo = std::max(-h, static_cast<int>(std::floor((-R - r[0]) / l0)));
+      const int hi = std::min(h, static_cast<int>(std::ceil((R - r[0]) / l0)));
+      for (int a0 = lo; a0 <= hi; ++a0) {
+        Vec<2> x = r;
+        x[0] += a0 * l0;
+        x[1] += a1 * l0;
+        const double x2 = x.squaredNorm();
+        if (x2 < R2)
+          sum += weight(std::sqrt(x2), R);
+      }
+    }
+    return {sum, count};
+  }
 }
 
 struct AreaCoveredSurface {

@@ -43,6 +43,27 @@ TEST_CASE("covered lattice points of a particle: 1 for l0, 25 for a 5 l0 grain",
   CHECK(w == Approx(1.1));
 }
 
+TEST_CASE("the 2-D covered lattice sum is the odometer's bit for bit", "[free_surface]") {
+  // Offsets on a grid of l0 / 8 steps out to beyond the reach (every row and column cut), which
+  // puts range limits exactly on lattice points; grains of 1.6-10 l0; radii of 1.05-6.3 l0 (fluid
+  // seeing a grain, a grain seeing a grain).
+  int compared = 0, weighed = 0;
+  for (const double L : {1.6 * l0, 2.5 * l0, 5.0 * l0, 10.0 * l0})
+    for (const double R : {1.05 * l0, 2.1 * l0, 6.3 * l0})
+      for (int ix = -72; ix <= 72; ++ix)
+        for (int iy = -72; iy <= 72; iy += 3) {
+          const Vec<2> r(ix * l0 / 8.0, iy * l0 / 8.0);
+          const auto fast = covered_lattice_weight<2>(r, L, l0, R);
+          const auto odometer = covered_lattice_weight_odometer<2>(r, L, l0, R);
+          REQUIRE(fast.second == odometer.second);
+          REQUIRE(fast.first == odometer.first); // the same terms in the same order
+          ++compared;
+          weighed += fast.first > 0.0;
+        }
+  CHECK(compared == 4 * 3 * 145 * 49);
+  CHECK(weighed > compared / 4); // most offsets weigh some covered point
+}
+
 TEST_CASE("a grain inside water: no fluid neighbour and not the grain is surface",
           "[free_surface]") {
   constexpr int n = 30;
