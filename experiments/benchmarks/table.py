@@ -5,8 +5,9 @@
 
 Per run folder NAME: NAME/summary.json (timing, counts, ppe), NAME/timeseries.csv (front_x) and NAME.time
 ("peak_RSS_kB user_s sys_s" from /usr/bin/time); for the callgrind runs sizes_CLOUD_instructions, NAME.log
-(valgrind's "Collected : N", the step loop's instructions). Medians over the repeats; the exponent is the least-squares slope
-of log(time per step) against log(N); the marginal memory is d(peak RSS)/dN between the two largest N.
+(valgrind's "Collected : N", the step loop's instructions). Medians over the repeats; the exponent is the
+least-squares slope of log(time per step) against log(N); the marginal memory is d(peak RSS)/dN between the two
+largest N.
 """
 import csv
 import json
