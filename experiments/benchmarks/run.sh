@@ -24,7 +24,7 @@
 #    application, the whole CG) on the textbook case's PPE system dumped at 0.15 s, 1 and 2 threads.
 # 5. Instructions per particle-step (needs valgrind): callgrind counts the instructions of the step loop
 #    alone (MpsStep::advance and SoilCoupling::advance, --toggle-collect) for the four clouds of part 3, the
-#    same 0.05 s, 1 thread, two clouds at a time (about 4 minutes each). A count, not a time: it does not
+#    same 0.05 s, 1 thread, two clouds at a time (about 4 minutes in all). A count, not a time: it does not
 #    move with the host, so it resolves the few-% differences between the clouds that timed runs on a
 #    shared machine cannot.
 # Always quote the load average printed at the top: on a shared machine every figure is an upper bound.
@@ -47,12 +47,17 @@ cd "$ROOT"
 echo "# mpslab benchmarks: $(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores, $(git rev-parse --short HEAD)"
 echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
+# fresh_folder NAME: an empty $OUT/NAME, so that a failed run leaves no earlier results that look like its own
+fresh_folder() {
+  rm -rf "${OUT:?}/$1"
+  mkdir -p "$OUT/$1"
+}
+
 # run NAME THREADS ARGS...: one mpslab run into $OUT/NAME with peak RSS and CPU time in NAME/time.txt
 run() {
   local name=$1 threads=$2
   shift 2
-  rm -rf "${OUT:?}/$name"
-  mkdir -p "$OUT/$name"
+  fresh_folder "$name"
   OMP_NUM_THREADS=$threads /usr/bin/time -f "%M %U %S" -o "$OUT/$name.time" \
     nice "$MPSLAB" run "$@" --out "$OUT/$name" --set output.progress=false >"$OUT/$name.log" 2>&1 ||
     echo "# run $name failed (see $OUT/$name.log)"
@@ -128,8 +133,7 @@ if [[ $SKIP != *instructions* ]]; then
     count_instructions() {
       local name=$1 threads=$2
       shift 2
-      rm -rf "${OUT:?}/$name"
-      mkdir -p "$OUT/$name"
+      fresh_folder "$name"
       OMP_NUM_THREADS=$threads GOMP_SPINCOUNT=1000 nice valgrind --tool=callgrind \
         --toggle-collect='mpslab::MpsStep::advance*' --toggle-collect='mpslab::SoilCoupling::advance*' \
         --callgrind-out-file="$OUT/$name.callgrind" "$MPSLAB" run "$@" --out "$OUT/$name" \
