@@ -139,7 +139,7 @@ void refresh_neighbour_list(const ParticleCloud<D>& cloud, const NeighbourParams
                             NeighbourList<D>& list) {
   const auto n = static_cast<std::int64_t>(list.size());
   list.position = cloud.position;
-#pragma omp parallel for schedule(static, particle_chunk)
+#pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const double L_i = cloud.diameter[i];
     for (std::size_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {

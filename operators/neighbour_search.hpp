@@ -8,7 +8,6 @@
 // skin is used up). pair_radius(L_i, L_j) must be symmetric and non-decreasing in each argument.
 #pragma once
 
-#include "operators/particle_loop.hpp"
 #include "operators/size_class_grid.hpp"
 #include "operators/vec.hpp"
 
@@ -90,8 +89,8 @@ public:
 
   // Builds a CSR list: offset[i]..offset[i+1] index the pairs of particle i in increasing j (a
   // canonical order: any list holding the same pairs sums them in the same order), each made by
-  // make(i, j, r_ij, |r_ij|). Parallel over i (OpenMP, static schedule in chunks, as
-  // particle_loop.hpp) and independent of the thread count.
+  // make(i, j, r_ij, |r_ij|). Parallel over i (OpenMP, one static range of i a thread,
+  // as particle_loop.hpp) and independent of the thread count.
   template <class Pair, class Make>
   void for_each_particle_pairs(std::vector<std::size_t>& offset, std::vector<Pair>& pairs,
                                Make&& make) const {
@@ -106,7 +105,7 @@ public:
       std::vector<std::uint32_t> mine;
       std::vector<std::uint64_t> bits; // sort_indices' bitmap
       mine.reserve(pairs.size() / static_cast<std::size_t>(threads) + 1024);
-#pragma omp for schedule(static, particle_chunk)
+#pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t first = mine.size();
         append_neighbours(i, mine);
@@ -122,10 +121,10 @@ public:
         }
         pairs.resize(offset[n]);
       }
-      // Pass 2: the same static schedule (the same chunks to the same thread, in the same order),
+      // Pass 2: the same static schedule (the same range of i to the same thread, in order),
       // so each thread makes its own particles' pairs in place (stored once, never copied).
       std::size_t k = 0;
-#pragma omp for schedule(static, particle_chunk)
+#pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t at = offset[i]; at < offset[i + 1]; ++at) {
           const std::size_t j = mine[k++];

@@ -1,10 +1,13 @@
 // The particle loop every operator runs: f(i) for i = 0 .. n-1, parallel over particles with OpenMP
 // (static schedule, so results do not depend on timing). Each call of f must write only particle
 // i's own output: no atomics, no shared accumulators; the result is then independent of the thread
-// count. The particles are dealt to the threads in chunks of particle_chunk, round robin: the dam
-// break clouds list their walls and dummy particles before the fluid, and many loops skip them, so
-// equal halves of the index range would give one thread most of the fluid (63 % of it in the
-// textbook case).
+// count. Each thread takes one contiguous range of indices (schedule(static)), the same range in
+// every loop: a particle's neighbours are mostly near it in index, so each thread reads mostly the
+// positions and fields its own loops wrote, and the threads share cache lines only across one cut.
+// In the textbook case (walls and dummies listed first) that leaves 37 % of the fluid on one thread
+// and 63 % on the other, and it still measured 3-12 % faster on 2 threads than round-robin chunks
+// of 256 particles, which balance the fluid but put most of each chunk's neighbours in the other
+// thread's chunks (session 12, README "Performance").
 #pragma once
 
 #include <cstddef>
@@ -12,14 +15,10 @@
 
 namespace mpslab {
 
-// Particles a thread takes at a time: large enough that neighbouring particles (and their cache
-// lines) stay on one thread, small enough that each thread gets a share of every region.
-constexpr std::int64_t particle_chunk = 256;
-
 template <class F>
 void for_each_particle(std::size_t n, F&& f) {
   const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static, particle_chunk)
+#pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < count; ++i)
     f(static_cast<std::size_t>(i));
 }
