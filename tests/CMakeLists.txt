@@ -36,5 +36,7 @@ add_test(NAME "experiments: seed comparison report pipeline"
                  ${PROJECT_SOURCE_DIR})
 add_test(NAME "cli: checkpoint and resume are bit-identical" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoint.sh
          $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})
+add_test(NAME "cli: compare.sh (interleaved builds, medians, identical series, bad input)"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_compare.sh $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})
 add_test(NAME "cli: bad-input catalogue (exit 2, message, no run folder)"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_inputs.sh $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})
