@@ -7,7 +7,7 @@
 // In the textbook case (walls and dummies listed first) that leaves 37 % of the fluid on one thread
 // and 63 % on the other, and it was still faster on 2 threads than round-robin chunks of 256
 // particles, which balance the fluid but put most of each chunk's neighbours in the other thread's
-// chunks: in 18 of 20 interleaved pairs, the medians of three series 4-11 % lower (session 12,
+// chunks: in 26 of 28 interleaved pairs, the medians of four series 4-11 % lower (session 12,
 // README "Performance").
 #pragma once
 
