@@ -191,12 +191,17 @@ void MpsStep::detect_surface(const ParticleCloud<2>& cloud) {
   std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
              settings_.operators.free_surface);
   if (head_form_) { // pore water is never free surface (soil_pressure.hpp)
-    mark_wet_soil(cloud, list_, wet_);
+    mark_wet_soil(cloud, list_, surface_, wet_);
+    cleared_.assign(n, 0);
     for_each_particle(n, [&](std::size_t i) {
-      if (surface_[i] &&
-          (wet_[i] || (cloud.kind[i] == ParticleKind::fluid && soil_in_range(cloud, list_.of(i)))))
+      const bool pore_water = cloud.kind[i] == ParticleKind::fluid &&
+                              soil_in_range(cloud, list_.of(i)) && wet_in_range(list_.of(i), wet_);
+      if (surface_[i] && (wet_[i] || pore_water)) {
         surface_[i] = 0;
+        cleared_[i] = 1;
+      }
     });
+    restore_unanchored_surface(cloud, list_, cleared_, surface_);
   }
 }
 

@@ -37,21 +37,30 @@ inline bool fluid_in_range(const ParticleCloud<2>& cloud, const NeighbourRange<2
   return false;
 }
 
-// The wet rows among soil particles and walls with soil in range: those connected to water, i.e.
-// with a fluid particle within the Laplacian radius, or a wet one of them within it (a flood fill,
-// so that the whole of a submerged pile is wet, its members far from any pore water included). A
-// pile the water has not reached stays dry: it keeps the ordinary surface test and p = 0.
+// The wet rows among soil particles and walls with soil in range: those under water. A row is
+// wet when a fluid particle within its Laplacian radius is interior water (not free surface in
+// the ordinary test), or, by a flood fill, when a wet row within that radius sits no lower than
+// it less half its own diameter: the fill runs sideways and down, never up, so the whole of a
+// submerged pile is wet (its members far from any pore water included), a pile standing out of
+// the water is wet only below the water's contact, and spray (which is free surface) wets
+// nothing. A dry row keeps the ordinary surface test and p = 0.
 inline void mark_wet_soil(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
-                          std::vector<char>& wet) {
+                          std::span<const char> surface, std::vector<char>& wet) {
   const std::size_t n = cloud.size();
   wet.assign(n, 0);
   std::vector<char> candidate(n, 0);
   std::vector<std::size_t> front;
+  auto touches_interior_water = [&](std::size_t i) {
+    for (const auto& pair : list.of(i))
+      if (pair.w_lap > 0.0 && cloud.kind[pair.j] == ParticleKind::fluid && !surface[pair.j])
+        return true;
+    return false;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const ParticleKind kind = cloud.kind[i];
     candidate[i] = kind == ParticleKind::soil ||
                    (kind == ParticleKind::wall && soil_in_range(cloud, list.of(i)));
-    if (candidate[i] && fluid_in_range(cloud, list.of(i))) {
+    if (candidate[i] && touches_interior_water(i)) {
       wet[i] = 1;
       front.push_back(i);
     }
@@ -61,11 +70,62 @@ inline void mark_wet_soil(const ParticleCloud<2>& cloud, const NeighbourList<2>&
     front.pop_back();
     for (const auto& pair : list.of(i)) {
       const auto j = static_cast<std::size_t>(pair.j);
-      if (pair.w_lap > 0.0 && candidate[j] && !wet[j]) {
+      if (pair.w_lap > 0.0 && candidate[j] && !wet[j] &&
+          cloud.position[j].y() <= cloud.position[i].y() + 0.5 * cloud.diameter[j]) {
         wet[j] = 1;
         front.push_back(j);
       }
     }
+  }
+}
+
+// Whether particle i has a wet soil or wall row (mark_wet_soil) within its Laplacian radius.
+inline bool wet_in_range(const NeighbourRange<2>& pairs, std::span<const char> wet) {
+  for (const auto& pair : pairs)
+    if (pair.w_lap > 0.0 && wet[pair.j])
+      return true;
+  return false;
+}
+
+// Gives cleared rows their surface flag back where clearing them left a set of unknowns with no
+// free-surface row in reach: a connected set of non-surface particles (linked by Laplacian pairs)
+// none of which has a surface neighbour fixes its pressure only up to a constant, a pure Neumann
+// problem with no solution for a general source (a droplet of spray on a dry pile, say). Such a
+// set that holds a row of `cleared` gets the flags of its cleared rows back; a set the ordinary
+// surface test already left unanchored is not this rule's business.
+inline void restore_unanchored_surface(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+                                       std::span<const char> cleared, std::vector<char>& surface) {
+  const std::size_t n = cloud.size();
+  std::vector<char> seen(n, 0);
+  std::vector<std::size_t> members, front;
+  auto unknown = [&](std::size_t j) { return !surface[j] && cloud.kind[j] != ParticleKind::dummy; };
+  for (std::size_t start = 0; start < n; ++start) {
+    if (!cleared[start] || seen[start])
+      continue;
+    members.clear();
+    front.assign(1, start);
+    seen[start] = 1;
+    bool anchored = false;
+    while (!front.empty()) {
+      const std::size_t i = front.back();
+      front.pop_back();
+      members.push_back(i);
+      for (const auto& pair : list.of(i)) {
+        if (!(pair.w_lap > 0.0))
+          continue;
+        const auto j = static_cast<std::size_t>(pair.j);
+        if (surface[j] && cloud.kind[j] != ParticleKind::dummy)
+          anchored = true;
+        else if (unknown(j) && !seen[j]) {
+          seen[j] = 1;
+          front.push_back(j);
+        }
+      }
+    }
+    if (!anchored)
+      for (const std::size_t i : members)
+        if (cleared[i])
+          surface[i] = 1;
   }
 }
 

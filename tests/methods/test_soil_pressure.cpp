@@ -4,6 +4,10 @@
 // (the kick at the release seen in the seed case). A grain under water still feels buoyancy under
 // pore_pressure.
 #include "methods/mps_step.hpp"
+#include "methods/pore_water_rows.hpp"
+#include "operators/neighbour_list.hpp"
+#include "operators/no_weight_scaling.hpp"
+#include "operators/uniform_radius.hpp"
 #include "tests/methods/walled_tank.hpp"
 
 #include <catch2/catch.hpp>
@@ -69,6 +73,53 @@ TEST_CASE("pore pressure: a dry pile on the floor feels gravity only", "[mps_ste
       CHECK(r.solve.converged);
       CHECK(max_soil_deviation_from_gravity(cloud, step) < 1e-9);
     }
+}
+
+TEST_CASE("pore head: spray on a dry pile leaves the pile dry", "[mps_step][soil]") {
+  // A drop of spray (one fluid particle, free surface) resting on a dry pile of fluid-size soil:
+  // it is not interior water, so it wets nothing. The pile then feels gravity, up to the pressure
+  // of the drop's own fall in the step, which raises the top row's n over its start-of-step value
+  // (0.3 m/s2 under pore_pressure, 0.12 under pore_head); were the drop to wet the pile, its rows
+  // would be pore water in head form, and the pile would be pushed at about g (10.3 m/s2).
+  ParticleCloud<2> cloud = dry_pile(l0, 20, 6);
+  const double top = 0.5 * l0 + 0.5 * std::sqrt(3.0) * l0 * 5;
+  cloud.add(ParticleKind::fluid, l0, 1000, Vec<2>(12.5 * l0, top + l0));
+  MpsSettings s = emps_settings();
+  s.operators = OperatorPolicies{};
+  s.operators.neighbours = NeighbourParams{2.1, 3.1, l0};
+  s.constraint = DensityConstraint{};
+  s.solver.name = "eigen_cg_ic";
+  for (const SoilPressurePolicy policy :
+       {SoilPressurePolicy{PorePressureSoil{}}, SoilPressurePolicy{PoreHeadSoil{}}}) {
+    ParticleCloud<2> c = cloud;
+    s.soil_pressure = policy;
+    MpsStep step(s, c);
+    const StepReport r = step.advance(c, 1e-3, 0, 0.0);
+    CHECK(r.solve.converged);
+    CHECK(max_soil_deviation_from_gravity(c, step) < 0.1 * 9.81);
+  }
+}
+
+TEST_CASE("pore head: a cleared set with no free-surface row gets its flags back", "[soil]") {
+  // Two blocks of 3 x 3 fluid particles far apart, every particle cleared of its surface flag;
+  // in the second block one particle stays free surface (it was never cleared). The first block
+  // then has no surface row in reach, a pure Neumann block: its flags come back. The second is
+  // anchored by its surface particle and stays cleared.
+  ParticleCloud<2> cloud;
+  for (int block = 0; block < 2; ++block)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        cloud.add(ParticleKind::fluid, l0, 1000, Vec<2>((a + 20 * block) * l0, b * l0));
+  NeighbourList<2> list;
+  build_neighbour_list<UniformRadius, NoWeightScaling>(cloud, NeighbourParams{2.1, 3.1, l0}, list);
+  std::vector<char> surface(cloud.size(), 0), cleared(cloud.size(), 1);
+  surface[9] = 1; // the second block's first particle
+  cleared[9] = 0;
+  restore_unanchored_surface(cloud, list, cleared, surface);
+  for (std::size_t i = 0; i < 9; ++i)
+    CHECK(surface[i] == 1);
+  for (std::size_t i = 10; i < 18; ++i)
+    CHECK(surface[i] == 0);
 }
 
 TEST_CASE("mixture: the PPE holds a dry pile up (the release kick)", "[mps_step][soil]") {
