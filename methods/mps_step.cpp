@@ -190,19 +190,8 @@ void MpsStep::detect_surface(const ParticleCloud<2>& cloud) {
   surface_.assign(n, 0);
   std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
              settings_.operators.free_surface);
-  if (head_form_) { // pore water is never free surface (soil_pressure.hpp)
-    mark_wet_soil(cloud, list_, surface_, wet_);
-    cleared_.assign(n, 0);
-    for_each_particle(n, [&](std::size_t i) {
-      const bool pore_water = cloud.kind[i] == ParticleKind::fluid &&
-                              soil_in_range(cloud, list_.of(i)) && wet_in_range(list_.of(i), wet_);
-      if (surface_[i] && (wet_[i] || pore_water)) {
-        surface_[i] = 0;
-        cleared_[i] = 1;
-      }
-    });
-    restore_unanchored_surface(cloud, list_, cleared_, surface_);
-  }
+  if (head_form_) // pore water is never free surface (soil_pressure.hpp)
+    clear_pore_water_surface(cloud, list_, surface_, wet_, cleared_);
 }
 
 void MpsStep::shifting_phase(ParticleCloud<2>& cloud, StepReport& report) {

@@ -129,6 +129,26 @@ inline void restore_unanchored_surface(const ParticleCloud<2>& cloud, const Neig
   }
 }
 
+// The pore_head surface rule: marks the wet rows (mark_wet_soil), clears the surface flag of every
+// pore-water row (a wet row, or a fluid particle with soil in range and a wet row within its
+// Laplacian radius), marking it in `cleared`, and gives back the flags of a cleared set that no
+// free-surface row anchors (restore_unanchored_surface).
+inline void clear_pore_water_surface(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+                                     std::vector<char>& surface, std::vector<char>& wet,
+                                     std::vector<char>& cleared) {
+  mark_wet_soil(cloud, list, surface, wet);
+  cleared.assign(cloud.size(), 0);
+  for_each_particle(cloud.size(), [&](std::size_t i) {
+    const bool pore_water = cloud.kind[i] == ParticleKind::fluid &&
+                            soil_in_range(cloud, list.of(i)) && wet_in_range(list.of(i), wet);
+    if (surface[i] && (wet[i] || pore_water)) {
+      surface[i] = 0;
+      cleared[i] = 1;
+    }
+  });
+  restore_unanchored_surface(cloud, list, cleared, surface);
+}
+
 // Adds rho_w g sum_j a_ij (y_j - y_i) to the right-hand side of every row whose particle is marked
 // by `in_head_form`; `weight` and `factor` are those the row was assembled with.
 template <class Rows, class Weight, class Factor>
