@@ -12,9 +12,6 @@
 // faces and their fluid neighbours are a thin layer, and reactions add into shared grains.
 #pragma once
 
-#include "operators/cmps_gradient.hpp"
-#include "operators/corrected_gradient.hpp"
-#include "operators/corrected_minimum_gradient.hpp"
 #include "operators/gradient.hpp"
 #include "operators/particle_cloud.hpp"
 
@@ -24,12 +21,9 @@
 
 namespace mpslab {
 
-// Whether a gradient policy can carry the solid face: linear in p_j - p^_i alone (classic,
-// directional). The CMPS gradient also reads p^_j, the corrected ones C_i over every pair.
+// Whether a gradient policy can carry the solid face, as the policy declares it.
 template <class Gradient>
-constexpr bool mirrors_solid_face =
-    !std::is_same_v<Gradient, CmpsGradient> && !std::is_same_v<Gradient, CorrectedGradient> &&
-    !std::is_same_v<Gradient, CorrectedMinimumGradient>;
+constexpr bool mirrors_solid_face = Gradient::mirrors_solid_face;
 
 template <class Gradient>
 void apply_solid_face(const Gradient& policy, const ParticleCloud<2>& cloud,

@@ -18,6 +18,9 @@ struct ClassicGradient {
   static constexpr std::string_view name = "classic";
   static constexpr std::string_view description = "(d/n0) sum (p_j - p^_i) r_ij w_ij / r_ij^2, p^ "
                                                   "= neighbourhood minimum (Koshizuka et al. 1998)";
+  // Linear in p_j - p^_i alone, so that the solid_face soil boundary can mirror one pair term
+  // (methods/soil_solid_face.hpp).
+  static constexpr bool mirrors_solid_face = true;
 
   template <int D>
   Vec<D> at(std::size_t i, NeighbourRange<D> pairs, std::span<const double> p,

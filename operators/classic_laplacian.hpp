@@ -18,6 +18,9 @@ struct ClassicLaplacian {
   static constexpr std::string_view name = "classic";
   static constexpr std::string_view description =
       "(2d/(lambda0 n0)) sum (phi_j - phi_i) w_ij, reference lambda0, n0 (Koshizuka & Oka 1996)";
+  // Pair coefficients with one normalisation for every row, as a symmetric PPE matrix needs
+  // (docs/method.md section 2).
+  static constexpr bool keeps_ppe_symmetric = true;
 
   template <int D>
   double coefficient(std::size_t i, NeighbourRange<D> /*pairs*/, const ReferenceValues& ref) const {

@@ -18,6 +18,9 @@ struct CmpsGradient {
   static constexpr std::string_view description =
       "(d/n0) sum ((p_i + p_j) - (p^_i + p^_j)) r_ij w_ij / r_ij^2, antisymmetric (Khayyer & Gotoh "
       "2008)";
+  // Linear in p_j - p^_i alone, so that the solid_face soil boundary can mirror one pair term
+  // (methods/soil_solid_face.hpp).
+  static constexpr bool mirrors_solid_face = false; // also reads p^_j
 
   template <int D>
   Vec<D> at(std::size_t i, NeighbourRange<D> pairs, std::span<const double> p,

@@ -48,6 +48,9 @@ struct CorrectedGradient {
   static constexpr std::string_view name = "corrected";
   static constexpr std::string_view description =
       "C_i^-1 sum (p_j - p_i) r_ij w_ij / r_ij^2, corrective matrix (Randles & Libersky 1996)";
+  // Linear in p_j - p^_i alone, so that the solid_face soil boundary can mirror one pair term
+  // (methods/soil_solid_face.hpp).
+  static constexpr bool mirrors_solid_face = false; // C_i over every pair
 
   template <int D>
   Vec<D> at(std::size_t i, NeighbourRange<D> pairs, std::span<const double> p,

@@ -22,6 +22,9 @@ struct CorrectedMinimumGradient {
   static constexpr std::string_view description =
       "C_i^-1 sum (p_j - p^_i) r_ij w_ij / r_ij^2, corrective matrix on the classic p^ form "
       "(Khayyer & Gotoh 2011)";
+  // Linear in p_j - p^_i alone, so that the solid_face soil boundary can mirror one pair term
+  // (methods/soil_solid_face.hpp).
+  static constexpr bool mirrors_solid_face = false; // C_i over every pair
 
   template <int D>
   Vec<D> at(std::size_t i, NeighbourRange<D> pairs, std::span<const double> p,

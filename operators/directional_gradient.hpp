@@ -20,6 +20,9 @@ struct DirectionalGradient {
   static constexpr std::string_view name = "directional";
   static constexpr std::string_view description =
       "sum (p_j - p^_i) r_k,ij w_ij / (n_k,i r_ij^2), directional normalisation (EMPS)";
+  // Linear in p_j - p^_i alone, so that the solid_face soil boundary can mirror one pair term
+  // (methods/soil_solid_face.hpp).
+  static constexpr bool mirrors_solid_face = true;
 
   template <int D>
   Vec<D> at(std::size_t i, NeighbourRange<D> pairs, std::span<const double> p,

@@ -19,6 +19,9 @@ struct InstantaneousLaplacian {
   static constexpr std::string_view name = "instantaneous";
   static constexpr std::string_view description =
       "2d sum (phi_j - phi_i) w_ij / sum r_ij^2 w_ij, instantaneous lambda n (EMPS)";
+  // Pair coefficients with one normalisation for every row, as a symmetric PPE matrix needs
+  // (docs/method.md section 2).
+  static constexpr bool keeps_ppe_symmetric = false;
 
   template <int D>
   double coefficient(std::size_t /*i*/, NeighbourRange<D> pairs,

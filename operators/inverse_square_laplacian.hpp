@@ -27,6 +27,9 @@ struct InverseSquareLaplacian {
   static constexpr std::string_view name = "inverse_square";
   static constexpr std::string_view description =
       "(2d/n_i) sum (phi_j - phi_i) w_ij / r_ij^2, instantaneous n_i (gradient-like pair weights)";
+  // Pair coefficients with one normalisation for every row, as a symmetric PPE matrix needs
+  // (docs/method.md section 2).
+  static constexpr bool keeps_ppe_symmetric = false;
 
   template <int D>
   double coefficient(std::size_t /*i*/, NeighbourRange<D> pairs,

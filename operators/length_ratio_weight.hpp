@@ -10,6 +10,8 @@ struct LengthRatioWeight {
   static constexpr std::string_view name = "length_ratio";
   static constexpr std::string_view description =
       "w_ij = (L_j/L_i) w(r_ij, R_ij) (EMPS, seed Table 1)";
+  // w_ij = w_ji, as a symmetric PPE matrix needs (docs/method.md section 2).
+  static constexpr bool keeps_ppe_symmetric = false;
   template <int D>
   static double scale(double L_i, double L_j) {
     return L_j / L_i;

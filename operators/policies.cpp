@@ -79,9 +79,14 @@ std::vector<OperatorPolicyAxis> operator_policy_axes() {
 
 bool ppe_matrix_symmetric(const RadiusPolicy& radius, const WeightPolicy& weight,
                           const LaplacianPolicy& laplacian) {
-  return std::holds_alternative<UniformRadius>(radius) &&
-         std::holds_alternative<NoWeightScaling>(weight) &&
-         std::holds_alternative<ClassicLaplacian>(laplacian);
+  return std::visit(
+      [](const auto& r, const auto& w, const auto& l) {
+        using R = std::remove_cvref_t<decltype(r)>;
+        using W = std::remove_cvref_t<decltype(w)>;
+        using L = std::remove_cvref_t<decltype(l)>;
+        return R::keeps_ppe_symmetric && W::keeps_ppe_symmetric && L::keeps_ppe_symmetric;
+      },
+      radius, weight, laplacian);
 }
 
 } // namespace mpslab

@@ -156,11 +156,12 @@ struct OperatorPolicyAxis {
 };
 std::vector<OperatorPolicyAxis> operator_policy_axes();
 
-// Whether the pressure Poisson matrix of this policy set is symmetric (docs/method.md section 2):
-// only the classic Laplacian with the uniform radius and no size weight gives w_ij = w_ji and one
-// normalisation, i.e. a symmetric matrix (provided the assembly keeps the row coefficient c_i out
-// of the matrix, or all c_i are equal: soil particles with their own reference values have their
-// own c_i, so divide row i by c_i). Anything else: general.
+// Whether the pressure Poisson matrix of this policy set is symmetric (docs/method.md section 2),
+// from each policy's keeps_ppe_symmetric: only the classic Laplacian with the uniform radius and
+// no size weight gives w_ij = w_ji and one normalisation, i.e. a symmetric matrix (provided the
+// assembly keeps the row coefficient c_i out of the matrix, or all c_i are equal: soil particles
+// with their own reference values have their own c_i, so divide row i by c_i). Anything else:
+// general.
 bool ppe_matrix_symmetric(const RadiusPolicy& radius, const WeightPolicy& weight,
                           const LaplacianPolicy& laplacian);
 
