@@ -4,6 +4,7 @@
 
 #include "experiments/src/config_fields.hpp"
 #include "experiments/src/config_validation.hpp"
+#include "experiments/src/reference_curve.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -211,7 +212,8 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
       throw ConfigError(fmt::format("{}: missing required key '{}'", source_name, required));
 
   // Paths relative to the config file become absolute, so resolved.toml works from its run folder.
-  for (std::string* path : {&config.particles.file, &config.output.front_reference})
+  for (std::string* path :
+       {&config.particles.file, &config.output.front_reference, &config.output.residual_reference})
     if (!path->empty() && std::filesystem::path(*path).is_relative())
       *path = std::filesystem::absolute(std::filesystem::path(source_name).parent_path() / *path)
                   .lexically_normal()
@@ -220,7 +222,8 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
   // skipped).
   const std::pair<const char*, const std::string*> inputs[] = {
       {"particles.file", &config.particles.file},
-      {"output.front_reference", &config.output.front_reference}};
+      {"output.front_reference", &config.output.front_reference},
+      {"output.residual_reference", &config.output.residual_reference}};
   for (const auto& [key, path] : inputs) {
     std::error_code ec;
     if (path->empty() || std::filesystem::is_regular_file(*path, ec))
@@ -231,6 +234,13 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
                            : "no such file";
     origins.fail(key, fmt::format("expected an existing file, got '{}' ({})", *path, what));
   }
+  for (const auto& [key, path] : {inputs[1], inputs[2]})
+    if (!path->empty())
+      try {
+        read_reference_curve(*path);
+      } catch (const ReferenceFileError& e) {
+        origins.fail(key, fmt::format("expected a reference curve: {}", e.what()));
+      }
   validate_config(config, [&](const std::string& key, const std::string& message) {
     origins.fail(key, message);
   });

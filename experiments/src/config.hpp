@@ -136,9 +136,10 @@ struct OutputConfig {
   std::vector<double> snapshot_times = {0.0};
   bool progress = true;
   std::string front_reference = ""; // CSV "T,Z" (Martin & Moyce form), relative to the config file
-  double hydrostatic_window = 1.0;  // time-average the first probe over the last this many seconds
-  int checkpoint_steps = 0;         // write checkpoint.bin every this many steps (0 = never)
-  double checkpoint_seconds = 0.0;  // ... or every this many seconds of wall time (0 = never)
+  std::string residual_reference = ""; // CSV "tau,H" (Martin & Moyce residual column), likewise
+  double hydrostatic_window = 1.0; // time-average the first probe over the last this many seconds
+  int checkpoint_steps = 0;        // write checkpoint.bin every this many steps (0 = never)
+  double checkpoint_seconds = 0.0; // ... or every this many seconds of wall time (0 = never)
 };
 
 struct ProbeConfig {

@@ -158,6 +158,7 @@ void visit_fields(OutputConfig& s, Visitor&& v) {
   v("snapshot_times", s.snapshot_times, non_negative(1e6));
   v("progress", s.progress, any());
   v("front_reference", s.front_reference, any());
+  v("residual_reference", s.residual_reference, any());
   v("hydrostatic_window", s.hydrostatic_window, positive(1e6));
   v("checkpoint_steps", s.checkpoint_steps, non_negative(1e9));
   v("checkpoint_seconds", s.checkpoint_seconds, non_negative(1e9));

@@ -3,8 +3,6 @@
 #include "operators/neighbour_search.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 namespace mpslab {
@@ -118,25 +116,6 @@ FrontComparison compare_front(std::span<const double> T, std::span<const double>
   if (std::isfinite(best))
     c.shifted_rms_rel_error = best;
   return c;
-}
-
-bool read_reference_curve(const std::string& path, std::vector<double>& T, std::vector<double>& Z) {
-  std::ifstream in(path);
-  if (!in)
-    return false;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#')
-      continue;
-    std::stringstream s(line);
-    double t, z;
-    char comma;
-    if (s >> t >> comma >> z) {
-      T.push_back(t);
-      Z.push_back(z);
-    }
-  }
-  return !T.empty();
 }
 
 } // namespace mpslab

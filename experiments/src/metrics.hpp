@@ -42,7 +42,4 @@ FrontComparison compare_front(std::span<const double> T, std::span<const double>
                               std::span<const double> T_ref, std::span<const double> Z_ref,
                               double T_lo, double T_hi, double max_shift);
 
-// Reads a two-column CSV (T,Z) with '#' comment lines and a header.
-bool read_reference_curve(const std::string& path, std::vector<double>& T, std::vector<double>& Z);
-
 } // namespace mpslab

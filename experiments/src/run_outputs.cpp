@@ -22,7 +22,8 @@ std::vector<std::string> series_columns(const RunConfig& config) {
                                    "fluid_particles",
                                    "escaped",
                                    "isolated_fluid_fraction",
-                                   "soil_water_force_y"};
+                                   "soil_water_force_y",
+                                   "residual_height"};
   for (const auto& p : config.probes)
     columns.push_back("p_" + p.name);
   return columns;

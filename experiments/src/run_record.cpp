@@ -1,6 +1,7 @@
 #include "experiments/src/run_record.hpp"
 
 #include "experiments/src/build_info.hpp"
+#include "experiments/src/dam_break_validation.hpp"
 #include "experiments/src/json_text.hpp"
 #include "experiments/src/metrics.hpp"
 #include "experiments/src/output_files.hpp"
@@ -11,7 +12,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <omp.h>
 #include <set>
@@ -166,28 +166,7 @@ void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step,
   v["isolated_fluid_fraction_mean"] =
       number(rows_.empty() ? NAN : spray_sum / static_cast<double>(rows_.size()));
 
-  // Front against a reference curve (Martin & Moyce form: Z = x / a, T = t sqrt(2 g / a)).
-  const double a = config_.geometry.column_width;
-  if (!config_.output.front_reference.empty() && a > 0) {
-    std::filesystem::path ref = config_.output.front_reference;
-    if (ref.is_relative())
-      ref = std::filesystem::path(config_.source_path).parent_path() / ref;
-    std::vector<double> T_ref, Z_ref, T, Z;
-    if (read_reference_curve(ref.string(), T_ref, Z_ref)) {
-      for (const auto& row : rows_)
-        if (std::isfinite(row[series::front_x])) {
-          T.push_back(row[series::t] * std::sqrt(2.0 * config_.gravity / a));
-          Z.push_back(row[series::front_x] / a);
-        }
-      const FrontComparison c = compare_front(T, Z, T_ref, Z_ref, 0.84, 3.33, 0.3);
-      v["martin_moyce_rms_rel_error"] = number(c.rms_rel_error);
-      v["martin_moyce_best_shift"] = number(c.best_shift);
-      v["martin_moyce_shifted_rms_rel_error"] = number(c.shifted_rms_rel_error);
-      v["martin_moyce_points"] = c.points;
-    } else {
-      v["martin_moyce_error"] = "cannot read " + ref.string();
-    }
-  }
+  martin_moyce_validation(config_, rows_, v);
   // Hydrostatic tank: the first probe, time-averaged over the last window, against rho g (H_eff -
   // y).
   if (!config_.probes.empty() &&

@@ -1,7 +1,7 @@
 // What a run records for its summary.json: counts, per-step solver figures, the time series it
 // wrote, timings, and the validation metrics computed from them (Martin & Moyce front, hydrostatic
-// probe, volume drift, soil settling). Written atomically at the end, with "status" completed or
-// failed.
+// residual column, hydrostatic probe, volume drift, soil settling). Written atomically at the end,
+// with "status" completed or failed.
 #pragma once
 
 #include "experiments/src/config.hpp"
@@ -22,7 +22,7 @@ namespace series {
 constexpr std::size_t t = 0, dt = 1, front_x = 2, fluid_kinetic_energy = 3, soil_kinetic_energy = 4,
                       ppe_iterations = 5, ppe_residual = 6, ppe_unknowns = 7, surface_particles = 8,
                       fluid_particles = 9, escaped = 10, isolated_fluid_fraction = 11,
-                      soil_water_force_y = 12, first_probe = 13;
+                      soil_water_force_y = 12, residual_height = 13, first_probe = 14;
 } // namespace series
 
 struct RunTotals {

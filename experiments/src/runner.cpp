@@ -1,6 +1,7 @@
 #include "experiments/src/runner.hpp"
 
 #include "experiments/src/checkpoint.hpp"
+#include "experiments/src/dam_break_validation.hpp"
 #include "experiments/src/metrics.hpp"
 #include "experiments/src/output_files.hpp"
 #include "experiments/src/progress.hpp"
@@ -116,7 +117,8 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
                             static_cast<double>(cloud.count(ParticleKind::fluid)),
                             static_cast<double>(loop.escaped),
                             isolated_fluid_fraction(cloud, config.policies.re_n * l0),
-                            soil.water_force().y()};
+                            soil.water_force().y(),
+                            residual_height(cloud, l0)};
     for (const auto& p : config.probes)
       row.push_back(probe_pressure(cloud, Vec<2>(p.x, p.y), config.policies.re_n * l0, l0));
     series.write(row);
