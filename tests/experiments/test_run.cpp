@@ -123,9 +123,15 @@ TEST_CASE("coarse dam break follows Martin & Moyce (classic and EMPS)", "[run][r
   const auto& v = classic["validation"];
   WARN("classic: rms " << v["martin_moyce_rms_rel_error"] << ", shifted "
                        << v["martin_moyce_shifted_rms_rel_error"] << " at dT "
-                       << v["martin_moyce_best_shift"] << ", volume drift " << v["volume_drift"]);
+                       << v["martin_moyce_best_shift"] << ", volume drift " << v["volume_drift"]
+                       << ", front speed " << v["martin_moyce_front_speed_rel_error"]
+                       << ", residual height " << v["martin_moyce_residual_rms_rel_error"]);
   CHECK(v["martin_moyce_rms_rel_error"].get<double>() < 0.25);
   CHECK(v["martin_moyce_shifted_rms_rel_error"].get<double>() < 0.08);
+  // Twice (front speed) and three times (residual column) the a/40 targets of 5 %. A classic
+  // Laplacian with half its coefficient gives +24 % and 170 % here (the water climbs the wall).
+  CHECK(std::abs(v["martin_moyce_front_speed_rel_error"].get<double>()) < 0.10);
+  CHECK(v["martin_moyce_residual_rms_rel_error"].get<double>() < 0.15);
   CHECK(std::abs(v["volume_drift"].get<double>()) < 0.05);
   CHECK(classic["escaped"] == 0);
 
@@ -133,8 +139,13 @@ TEST_CASE("coarse dam break follows Martin & Moyce (classic and EMPS)", "[run][r
   const auto& w = e["validation"];
   WARN("EMPS: rms " << w["martin_moyce_rms_rel_error"] << ", shifted "
                     << w["martin_moyce_shifted_rms_rel_error"] << ", volume drift "
-                    << w["volume_drift"] << ", area drift " << w["area_drift"]);
+                    << w["volume_drift"] << ", area drift " << w["area_drift"] << ", front speed "
+                    << w["martin_moyce_front_speed_rel_error"] << ", residual height "
+                    << w["martin_moyce_residual_rms_rel_error"]);
   CHECK(w["martin_moyce_rms_rel_error"].get<double>() < 0.25);
+  // Not bounded: the EMPS front speed, -27 % at this resolution (volume drift +19 %; the shifted
+  // front error, 3.8 %, does not show it). docs/validation.md, "Dam break".
+  CHECK(w["martin_moyce_residual_rms_rel_error"].get<double>() < 0.15);
   CHECK(std::abs(w["area_drift"].get<double>()) < 0.15);
 }
 
