@@ -18,7 +18,7 @@ import re
 HERE = os.path.dirname(os.path.abspath(__file__))
 HYDRO = os.path.join(HERE, "..", "hydrostatic")
 AXES = ["constraint", "gradient", "laplacian", "free_surface"]
-# (label, how to read it from a run, lower |value| is better)
+# (label, how to read it from a run); a lower |value| is better
 METRICS = [
     ("shifted front error", lambda v: v.get("martin_moyce_shifted_rms_rel_error")),
     ("front speed error", lambda v: v.get("martin_moyce_front_speed_rel_error")),
@@ -29,6 +29,7 @@ METRICS = [
     ("hydrostatic mean error", lambda v: v.get("hydrostatic_mean")),
     ("hydrostatic std", lambda v: v.get("hydrostatic_std")),
 ]
+SIGNED = {"front speed error", "volume drift", "hydrostatic mean error"}
 
 
 def source_of(text, constraint):
@@ -93,7 +94,10 @@ def main():
             x = r["values"][m]
             if number(x):
                 marks[i][m] = " **best**" if abs(x) == min(vals) else " **worst**" if abs(x) == max(vals) else ""
-    fmt = lambda x: ("%+.1f %%" % (100 * x)) if number(x) else "-"  # noqa: E731
+    def fmt(x, label):
+        digits = 2 if label.startswith("isolated") else 1
+        return ("%+.*f %%" if label in SIGNED else "%.*f %%") % (digits, 100 * x) if number(x) else "-"
+
     builds = sorted({r["build"] for r in runs})
     measured = sorted({r["hydro_report"] for r in runs if r["hydro_report"]})
     lines = ["# Dam break: which metric discriminates", "",
@@ -112,14 +116,14 @@ def main():
              "| " + " | ".join(AXES + [label for label, _ in METRICS]) + " | status |",
              "|" + "---|" * (len(AXES) + len(METRICS) + 1)]
     for r, mk in zip(runs, marks):
-        lines.append("| " + " | ".join(r["axes"] + [fmt(x) + k for x, k in zip(r["values"], mk)]) +
+        lines.append("| " + " | ".join(r["axes"] + [fmt(x, label) + k for x, k, (label, _) in zip(r["values"], mk, METRICS)]) +
                      " | %s |" % r["status"])
     # Separation of the broken gradient: unpaired ranges and paired with classic (same other axes).
     lines += ["", "## The cmps gradient against the consistent gradients", "",
               "Ranges of |value| over the completed runs; paired: runs where cmps is worse than the classic gradient"
               " with the same constraint, Laplacian and free-surface test. Separated: every cmps run worse than"
-              " every classic and directional run.", "",
-              "| metric | classic and directional | cmps | cmps worse than classic, paired | separated |",
+              " every run with another gradient.", "",
+              "| metric | other gradients | cmps | cmps worse than classic, paired | separated |",
               "|---|---|---|---|---|"]
     by_axes = {tuple(r["axes"]): r for r in runs}
     for m, (label, _) in enumerate(METRICS):
@@ -131,7 +135,7 @@ def main():
                 c = by_axes.get((r["axes"][0], "classic", r["axes"][2], r["axes"][3]))
                 if c and number(c["values"][m]):
                     pairs.append(abs(r["values"][m]) > abs(c["values"][m]))
-        rng = lambda xs: "%.1f-%.1f %%" % (100 * min(xs), 100 * max(xs)) if xs else "-"  # noqa: E731
+        rng = lambda xs: "%.2f-%.2f %%" % (100 * min(xs), 100 * max(xs)) if xs else "-"  # noqa: E731
         lines.append("| %s | %s | %s | %s | %s |" % (
             label, rng(ok), rng(bad), "%d of %d" % (sum(pairs), len(pairs)) if pairs else "-",
             ("yes" if min(bad) > max(ok) else "no") if ok and bad else "-"))
