@@ -4,6 +4,7 @@
 #include "experiments/src/dam_break_validation.hpp"
 #include "experiments/src/metrics.hpp"
 #include "experiments/src/output_files.hpp"
+#include "experiments/src/output_step.hpp"
 #include "experiments/src/progress.hpp"
 #include "experiments/src/run_folder.hpp"
 #include "experiments/src/run_outputs.hpp"
@@ -174,7 +175,7 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
       if (loop.next_snapshot < snapshot_at.size())
         target = std::min(target, snapshot_at[loop.next_snapshot]);
       if (target - t > 1e-12)
-        dt = std::min(dt, target - t);
+        dt = step_to_output(dt, target - t);
       last_good = cloud;
       loop.particle_steps += static_cast<double>(cloud.size());
       alternation.begin_step(steps, step.times());
