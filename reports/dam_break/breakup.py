@@ -10,10 +10,10 @@ to stdout (or --out).
 """
 import argparse
 import glob
+import json
 import math
 import os
 import re
-import subprocess
 
 import numpy as np
 
@@ -48,17 +48,17 @@ def main():
     g = np.array([(i, j) for i in range(-4, 5) for j in range(-4, 5) if (i, j) != (0, 0)], dtype=float) * l0
     rg = np.linalg.norm(g, axis=1)
     n0 = float(np.sum(re_n * l0 / rg[rg < re_n * l0] - 1.0))
+    build = json.load(open(os.path.join(args.run, "summary.json"))).get("build", {}).get("git_revision", "?")
     lines = ["# Break-up of %s" % os.path.normpath(args.run), "",
-             "l0 = %g m, re_n = %g, n0 = %.3f (square lattice); by `reports/dam_break/breakup.py` (git %s)." % (
-                 l0, re_n, n0, subprocess.run(["git", "describe", "--always", "--dirty"], capture_output=True,
-                                              text=True, cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()), ""]
+             "Run by build %s; l0 = %g m, re_n = %g, n0 = %.3f (square lattice); `reports/dam_break/breakup.py`." % (
+                 build, l0, re_n, n0), ""]
     for path in sorted(glob.glob(os.path.join(args.run, "snapshot_*.vtu"))):
         t, a = arrays(path)
         x, kind, p, v, fs = a["position"][:, :2], a["kind"][:, 0], a["pressure"][:, 0], a["velocity"][:, :2], a["free_surface"][:, 0]
         fluid = np.where(kind == 0)[0]
         speed = np.linalg.norm(v, axis=1)
         ip = fluid[np.argmax(p[fluid])]
-        lines += ["## t = %.5f s" % t, "",
+        lines += ["## t = %.6f s" % t, "",
                   "fluid %d, speed max %.3g m/s, mean %.3g m/s; pressure max %.4g Pa at (%.4f, %.4f), surface %g; "
                   "fluid flagged free surface %d" % (len(fluid), speed[fluid].max(), speed[fluid].mean(), p[ip],
                                                       x[ip, 0], x[ip, 1], fs[ip], int(np.nansum(fs[fluid]))), "",

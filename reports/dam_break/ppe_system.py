@@ -6,6 +6,7 @@ its smallest eigenvalues, and the direct solution (scipy spsolve): the largest |
 
     reports/dam_break/ppe_system.py RUN_FOLDER [RUN_FOLDER ...]
 """
+import json
 import os
 import sys
 
@@ -24,7 +25,8 @@ def report(folder):
     count, label = csg.connected_components(off != 0, directed=False)
     rowsum = np.asarray(A.sum(axis=1)).ravel()
     x = spl.spsolve(A.tocsc(), b)
-    print("## %s" % folder)
+    build = json.load(open(os.path.join(folder, "summary.json"))).get("build", {}).get("git_revision", "?")
+    print("## PPE system of %s (build %s)" % (os.path.normpath(folder), build))
     print()
     print("%d unknowns, %d nonzeros; |b| max %.3g; diagonal median %.3g" % (
         n, A.nnz, np.abs(b).max(), np.median(A.diagonal())))
