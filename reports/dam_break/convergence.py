@@ -30,8 +30,8 @@ METRICS = [  # (key in validation, file stem, label)
 ]
 
 
-def l0_of(folder):
-    m = re.search(r"^l0\s*=\s*([-+0-9.eE]+)", open(os.path.join(folder, "resolved.toml")).read(), re.M)
+def setting(folder, key):
+    m = re.search(r"^%s\s*=\s*([-+0-9.eE]+)" % key, open(os.path.join(folder, "resolved.toml")).read(), re.M)
     return float(m.group(1))
 
 
@@ -40,8 +40,9 @@ def runs_of(sweep):
     for folder in sorted(glob.glob(os.path.join(sweep, "*", "summary.json"))):
         folder = os.path.dirname(folder)
         s = json.load(open(os.path.join(folder, "summary.json")))
-        out.append({"l0": l0_of(folder), "status": s.get("status", "?"), "v": s.get("validation", {}),
+        out.append({"l0": setting(folder, "l0"), "dt_max": setting(folder, "dt_max"), "status": s.get("status", "?"), "v": s.get("validation", {}),
                     "build": s.get("build", {}).get("git_revision", "?"), "wall": s.get("wall_time_s"),
+                    "dt_min": s.get("dt", {}).get("min") or math.nan,
                     "fluid": s.get("counts", {}).get("fluid"), "policies": s.get("policies", {})})
     return sorted(out, key=lambda r: -r["l0"])
 
@@ -55,8 +56,8 @@ def order(runs, key):
     return float(np.polyfit(x, y, 1)[0])
 
 
-def pct(x):
-    return "-" if not isinstance(x, float) or math.isnan(x) else "%+.1f %%" % (100 * x)
+def pct(x, signed=False):
+    return "-" if not isinstance(x, float) or math.isnan(x) else ("%+.1f %%" if signed else "%.1f %%") % (100 * x)
 
 
 def main():
@@ -67,11 +68,11 @@ def main():
     sets = [(s.split("=", 1)[0], runs_of(s.split("=", 1)[1])) for s in args.sets]
     builds = sorted({r["build"] for _, runs in sets for r in runs})
     lines = ["# Dam break, convergence in l0", "",
-             "Martin & Moyce (1952), n^2 = 2, a = 0.1 m, to T = 4.2 (0.3 s), dt_max 1.25e-4 s, Courant 0.2 (dam_break.toml);"
-             " build %s; `experiments/dam_break/convergence` (one thread a run). Errors are signed: front speed (dZ/dT"
-             " fitted by least squares over 1.8 <= T <= 3.3) relative to the same fit of the data (1.371); residual"
+             "Martin & Moyce (1952), n^2 = 2, a = 0.1 m, to T = 4.2 (0.3 s), Courant 0.2, dt_max as listed (dam_break.toml otherwise);"
+             " build %s; `experiments/dam_break/convergence` (one thread a run). Front speed (dZ/dT"
+             " fitted by least squares over 1.8 <= T <= 3.3) relative to the same fit of the data (1.371), signed; residual"
              " column height H = eta/(n^2 a) against tau = t sqrt(g/a), rms of the relative error on Table 6's"
-             " 0.56 <= tau <= 2.45, no shift; volume drift: mean n/n0 - 1 over interior fluid at the end. Order: the"
+             " 0.56 <= tau <= 2.45, no shift; volume drift: mean n/n0 - 1 over interior fluid at the end, signed. Order: the"
              " least-squares slope of log |error| against log l0 (positive: the error falls as l0 falls; with the"
              " sign of an error changing between resolutions it is not an order of accuracy)." % ", ".join(builds), ""]
     for name, runs in sets:
@@ -79,16 +80,18 @@ def main():
         lines += ["## %s: constraint %s, gradient %s, Laplacian %s, surface pressure %s, free surface %s" % (
             name, p.get("constraint"), p.get("gradient"), p.get("laplacian"), p.get("surface_pressure"),
             p.get("free_surface")), "",
-            "| l0 | fluid particles | front speed error | residual height error | volume drift | shifted front error"
-            " (best dT) | unshifted front error | wall time (s) | status |", "|---|---|---|---|---|---|---|---|---|"]
+            "| l0 | dt_max (s) | fluid particles | front speed error | residual height error | volume drift | shifted front error"
+            " (best dT) | unshifted front error | smallest dt (s) | wall time (s) | build | status |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in runs:
             v = r["v"]
-            lines.append("| a/%d | %s | %s | %s | %s | %s (%s) | %s | %s | %s |" % (
-                round(A / r["l0"]), r["fluid"], pct(v.get("martin_moyce_front_speed_rel_error")),
-                pct(v.get("martin_moyce_residual_rms_rel_error")), pct(v.get("volume_drift")),
-                pct(v.get("martin_moyce_shifted_rms_rel_error")), v.get("martin_moyce_best_shift", "-"),
-                pct(v.get("martin_moyce_rms_rel_error")), "%.0f" % r["wall"] if r["wall"] else "-", r["status"]))
-        lines.append("| order | | %s | | | | |" % " | ".join("%.2f" % order(runs, k) for k, _, _ in METRICS))
+            lines.append("| a/%d | %.3g | %s | %s | %s | %s | %s (%s) | %s | %.2g | %s | %s | %s |" % (
+                round(A / r["l0"]), r["dt_max"], r["fluid"], pct(v.get("martin_moyce_front_speed_rel_error"), True),
+                pct(v.get("martin_moyce_residual_rms_rel_error")), pct(v.get("volume_drift"), True),
+                pct(v.get("martin_moyce_shifted_rms_rel_error")), "%.3f" % v.get("martin_moyce_best_shift", math.nan),
+                pct(v.get("martin_moyce_rms_rel_error")), r["dt_min"], "%.0f" % r["wall"] if r["wall"] else "-",
+                r["build"][:7] + ("-dirty" if r["build"].endswith("dirty") else ""), r["status"]))
+        lines.append("| order | | | %s | | | | | | |" % " | ".join("%.2f" % order(runs, k) for k, _, _ in METRICS))
         lines.append("")
     os.makedirs(args.out_dir, exist_ok=True)
     open(os.path.join(args.out_dir, "convergence.md"), "w").write("\n".join(lines))

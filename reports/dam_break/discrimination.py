@@ -3,11 +3,13 @@
 `cmps` gradient (about zero on smooth fields, reports/operator_accuracy/) from the consistent ones.
 
 Fed by experiments/dam_break/policies.sweep.toml (`mpslab sweep ... --out runs/dam_break_policies`). Reads run
-folders only (summary.json, resolved.toml), plus the hydrostatic-tank tables reports/hydrostatic/constraints.md
-and gradient_directional.md for the sets measured there (matched on constraint, its source parameters, gradient
-and Laplacian; that tank has one particle size, so its number_density runs stand for area as well).
+folders only (summary.json, resolved.toml), plus the hydrostatic tank for the sets measured there: the tables
+reports/hydrostatic/constraints.md and gradient_directional.md, and run folders of hydrostatic.toml given with
+--hydrostatic (experiments/dam_break/hydrostatic_gradients.sweep.toml: the cmps gradient), matched on constraint,
+its source parameters, gradient and Laplacian (that tank has one particle size, so its number_density runs stand
+for area as well).
 
-    reports/dam_break/discrimination.py RUN_FOLDER... [--out reports/dam_break/discrimination.md]
+    reports/dam_break/discrimination.py RUN_FOLDER... [--hydrostatic RUN_FOLDER...] [--out FILE]
 """
 import argparse
 import json
@@ -59,6 +61,22 @@ def hydrostatic_rows():
     return out
 
 
+def hydrostatic_runs(folders):
+    out = {}
+    for folder in folders:
+        if not os.path.exists(os.path.join(folder, "summary.json")):
+            continue
+        s = json.load(open(os.path.join(folder, "summary.json")))
+        p, v = s.get("policies", {}), s.get("validation", {})
+        if s.get("status") != "completed" or "hydrostatic_mean_rel_error" not in v:
+            continue
+        source = source_of(open(os.path.join(folder, "resolved.toml")).read(), p.get("constraint"))
+        out[(p.get("constraint"), source, p.get("gradient"), p.get("laplacian"))] = (
+            v["hydrostatic_mean_rel_error"], v["hydrostatic_std_rel"],
+            "run folders %s" % os.path.dirname(os.path.normpath(folder)))
+    return out
+
+
 def read_run(folder, hydro):
     s = json.load(open(os.path.join(folder, "summary.json")))
     p, v = s.get("policies", {}), dict(s.get("validation", {}))
@@ -79,9 +97,11 @@ def number(x):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("runs", nargs="+")
+    parser.add_argument("--hydrostatic", nargs="*", default=[], help="run folders of hydrostatic.toml")
     parser.add_argument("--out", default=os.path.join(HERE, "discrimination.md"))
     args = parser.parse_args()
     hydro = hydrostatic_rows()
+    hydro.update(hydrostatic_runs(args.hydrostatic))
     runs = sorted((read_run(f, hydro) for f in args.runs if os.path.exists(os.path.join(f, "summary.json"))),
                   key=lambda r: r["axes"])
     # Best and worst |value| per metric over the completed runs (ties marked alike).
@@ -107,12 +127,13 @@ def main():
              " Moyce (signed); residual height: rms relative error of H(tau) on 0.56 <= tau <= 2.45, no shift; volume"
              " drift: mean n/n0 - 1 over interior fluid at the end; isolated fluid: fraction of fluid with no fluid"
              " within re_n l0, largest and mean over the time series. Hydrostatic mean error and std: the hydrostatic"
-             " tank (l0 = 5 mm, 3 s, dt 2e-4 s) from reports/hydrostatic/%s, only for the sets measured there"
-             " (classic Laplacian; classic gradient with every constraint, directional gradient with divergence and"
-             " mixed); '-' elsewhere. Best and worst: the smallest and largest |value| over the runs (for one"
+             " tank (l0 = 5 mm, 3 s, dt 2e-4 s, eigen_cg_ic) from %s, only for the sets measured there"
+             " (the classic Laplacian with the classic gradient and every constraint, the directional gradient with"
+             " divergence and mixed, the cmps gradient where run); '-' elsewhere. Best and worst: the smallest and largest |value| over the runs (for one"
              " particle size `area` is the `number_density` test, so runs come in identical pairs)." % (
                  len(runs), sum(r["status"] == "completed" for r in runs), ", ".join(builds),
-                 " and ".join(measured) or "(none found)"), "",
+                 " and ".join(("reports/hydrostatic/" + m) if m.endswith(".md") else m for m in measured)
+                 or "(none found)"), "",
              "| " + " | ".join(AXES + [label for label, _ in METRICS]) + " | status |",
              "|" + "---|" * (len(AXES) + len(METRICS) + 1)]
     for r, mk in zip(runs, marks):

@@ -16,6 +16,7 @@ import re
 HERE = os.path.dirname(os.path.abspath(__file__))
 AXES = ["constraint", "gradient", "laplacian", "free_surface"]
 SETTINGS = ["l0", "dt_max", "courant", "density_gamma"]  # from resolved.toml
+# "threads" is summary.json timing.threads
 
 
 def cell(x, digits=3, percent=False):
@@ -42,10 +43,12 @@ def row_of(folder, with_run):
         "key": (status != "completed", v.get("martin_moyce_rms_rel_error", math.inf)),
         "build": s.get("build", {}).get("git_revision", "?"),
         "cells": [os.path.basename(os.path.normpath(folder)).replace(",", ", ")] * with_run + [p.get(a, "?") for a in AXES] +
-        [p.get("collision", "?")] + settings(folder) + [
+        [p.get("collision", "?")] + settings(folder) + [str(s.get("timing", {}).get("threads", "-"))] + [
             cell(v.get("martin_moyce_rms_rel_error"), percent=True),
             cell(v.get("martin_moyce_best_shift"), 3),
             cell(v.get("martin_moyce_shifted_rms_rel_error"), percent=True),
+            cell(v.get("martin_moyce_front_speed_rel_error"), percent=True),
+            cell(v.get("martin_moyce_residual_rms_rel_error"), percent=True),
             cell(v.get("volume_drift"), percent=True),
             cell(v.get("area_drift"), percent=True),
             "%.2g" % s.get("dt", {}).get("min", math.nan),
@@ -69,13 +72,16 @@ def main():
     lines = ["# %s" % args.title, "",
              "%d runs, %d completed, %d failed; build %s. Errors: rms of the relative front error on"
              " 0.84 <= T <= 3.33 against Martin & Moyce (1952); shift: the best dT within |dT| <= 0.3"
-             " (negative: the computed front leads); volume drift: mean n/n0 - 1 over interior fluid at the"
+             " (negative: the computed front leads); front speed: least-squares dZ/dT over 1.8 <= T <= 3.3 against the"
+             " same fit of the data (signed); residual height: rms relative error of H(tau) on 0.56 <= tau <= 2.45,"
+             " no shift; volume drift: mean n/n0 - 1 over interior fluid at the"
              " end; area drift: alpha-shape area against the initial one; smallest dt: the smallest step the Courant"
              " limit took (the fastest particle then moved at courant l0 / dt)." % (
                  len(rows), done, len(rows) - done, ", ".join(builds)), "",
-             "| " + "run | " * args.run_column + " | ".join(AXES + ["collision"] + SETTINGS) + " | rms error | best shift dT | error at best shift | volume drift"
+             "| " + "run | " * args.run_column + " | ".join(AXES + ["collision"] + SETTINGS + ["threads"]) + " | rms error | best shift dT | error at best shift"
+             " | front speed error | residual height error | volume drift"
              " | area drift | smallest dt | us/particle-step | status |",
-             "|" + "---|" * (len(AXES) + len(SETTINGS) + 9 + args.run_column)]
+             "|" + "---|" * (len(AXES) + len(SETTINGS) + 12 + args.run_column)]
     lines += ["| " + " | ".join(r["cells"]) + " |" for r in rows]
     open(args.out, "w").write("\n".join(lines) + "\n")
     print(args.out)
