@@ -68,12 +68,13 @@ def hydrostatic_runs(folders):
             continue
         s = json.load(open(os.path.join(folder, "summary.json")))
         p, v = s.get("policies", {}), s.get("validation", {})
-        if s.get("status") != "completed" or "hydrostatic_mean_rel_error" not in v:
-            continue
         source = source_of(open(os.path.join(folder, "resolved.toml")).read(), p.get("constraint"))
-        out[(p.get("constraint"), source, p.get("gradient"), p.get("laplacian"))] = (
-            v["hydrostatic_mean_rel_error"], v["hydrostatic_std_rel"],
-            "run folders %s" % os.path.dirname(os.path.normpath(folder)))
+        key = (p.get("constraint"), source, p.get("gradient"), p.get("laplacian"))
+        where = "run folders %s" % os.path.dirname(os.path.normpath(folder))
+        if s.get("status") == "completed" and "hydrostatic_mean_rel_error" in v:
+            out[key] = (v["hydrostatic_mean_rel_error"], v["hydrostatic_std_rel"], where)
+        elif s.get("status") == "failed":  # a tank that cannot stand: worse than any figure
+            out[key] = (math.inf, math.inf, where)
     return out
 
 
@@ -116,6 +117,8 @@ def main():
                 marks[i][m] = " **best**" if abs(x) == min(vals) else " **worst**" if abs(x) == max(vals) else ""
     def fmt(x, label):
         digits = 2 if label.startswith("isolated") else 1
+        if x == math.inf:
+            return "failed"
         return ("%+.*f %%" if label in SIGNED else "%.*f %%") % (digits, 100 * x) if number(x) else "-"
 
     builds = sorted({r["build"] for r in runs})
@@ -156,7 +159,14 @@ def main():
                 c = by_axes.get((r["axes"][0], "classic", r["axes"][2], r["axes"][3]))
                 if c and number(c["values"][m]):
                     pairs.append(abs(r["values"][m]) > abs(c["values"][m]))
-        rng = lambda xs: "%.2f-%.2f %%" % (100 * min(xs), 100 * max(xs)) if xs else "-"  # noqa: E731
+        def rng(xs):
+            if not xs:
+                return "-"
+            finite = [x for x in xs if x != math.inf]
+            text = "%.2f-%.2f %%" % (100 * min(finite), 100 * max(finite)) if finite else ""
+            failed = len(xs) - len(finite)
+            return text + (" (and %d failed)" % failed if finite and failed else "failed (%d)" % failed if failed else "")
+
         lines.append("| %s | %s | %s | %s | %s |" % (
             label, rng(ok), rng(bad), "%d of %d" % (sum(pairs), len(pairs)) if pairs else "-",
             ("yes" if min(bad) > max(ok) else "no") if ok and bad else "-"))
