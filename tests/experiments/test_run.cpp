@@ -150,8 +150,8 @@ TEST_CASE("coarse dam break follows Martin & Moyce (classic and EMPS)", "[run][r
 }
 
 TEST_CASE("coarse dam break with particle shifting (mixed source)", "[run][regression]") {
-  // Measured at this resolution: rms 0.095, shifted 0.035, area drift -5.1 % with
-  // shifting against 0.094, 0.038, -7.4 % without; the bounds are those of the unshifted runs
+  // Measured at this resolution (build 325ceea): rms 0.095, shifted 0.035, area drift -6.2 % with
+  // shifting against 0.094, 0.039, -4.7 % without; the bounds are those of the unshifted runs
   // above.
   const auto s = run("dam_mixed_shifting",
                      coarse_dam_break + std::vector<std::string>{"policies.constraint=mixed",
