@@ -1,8 +1,10 @@
 #include "experiments/src/runner.hpp"
 
 #include "experiments/src/checkpoint.hpp"
+#include "experiments/src/dam_break_validation.hpp"
 #include "experiments/src/metrics.hpp"
 #include "experiments/src/output_files.hpp"
+#include "experiments/src/output_step.hpp"
 #include "experiments/src/progress.hpp"
 #include "experiments/src/run_folder.hpp"
 #include "experiments/src/run_outputs.hpp"
@@ -116,7 +118,8 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
                             static_cast<double>(cloud.count(ParticleKind::fluid)),
                             static_cast<double>(loop.escaped),
                             isolated_fluid_fraction(cloud, config.policies.re_n * l0),
-                            soil.water_force().y()};
+                            soil.water_force().y(),
+                            residual_height(cloud, l0)};
     for (const auto& p : config.probes)
       row.push_back(probe_pressure(cloud, Vec<2>(p.x, p.y), config.policies.re_n * l0, l0));
     series.write(row);
@@ -172,7 +175,7 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
       if (loop.next_snapshot < snapshot_at.size())
         target = std::min(target, snapshot_at[loop.next_snapshot]);
       if (target - t > 1e-12)
-        dt = std::min(dt, target - t);
+        dt = step_to_output(dt, target - t);
       last_good = cloud;
       loop.particle_steps += static_cast<double>(cloud.size());
       alternation.begin_step(steps, step.times());
