@@ -34,6 +34,14 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
       throw ConfigError("--overwrite starts a new run: expected it without --resume");
     if (args.resume.empty() && args.config.empty())
       throw ConfigError("expected a config file (or --resume DIR)");
+    if (!args.resume.empty()) {
+      std::error_code ec;
+      if (!std::filesystem::exists(args.resume, ec))
+        throw ConfigError(fmt::format("--resume {}: no such run folder", args.resume));
+      if (!std::filesystem::is_directory(args.resume, ec))
+        throw ConfigError(
+            fmt::format("--resume {}: expected a run folder, got a file", args.resume));
+    }
     options.resume = !args.resume.empty();
     options.overwrite = args.overwrite;
     if (!args.max_memory.empty())
@@ -86,8 +94,13 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
       return 130;
     }
     if (outcome.exit_code != 0) {
-      std::cerr << "error: run failed: " << outcome.message << "\n  see " << folder
-                << "/summary.json (\"status\": \"failed\")\n";
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(folder + "/summary.json", ec))
+        std::cerr << "error: run failed: " << outcome.message << "\n  see " << folder
+                  << "/summary.json (\"status\": \"failed\")\n";
+      else
+        std::cerr << "error: run failed: " << outcome.message << "\n  and no " << folder
+                  << "/summary.json could be written\n";
       return outcome.exit_code;
     }
     if (writer)

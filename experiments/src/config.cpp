@@ -8,7 +8,9 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -18,6 +20,9 @@
 
 namespace mpslab {
 namespace {
+
+// A config is a few kilobytes; anything past 1 MiB is not one.
+constexpr std::size_t max_config_bytes = 1 << 20;
 
 // Where each key came from, for error messages: "file:line" or "--set key".
 struct Origins {
@@ -136,10 +141,10 @@ std::map<std::string, int> source_lines(const toml::table& root) {
 void apply_override(toml::table& root, const std::string& assignment, Origins& origins) {
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
-  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-    throw ConfigError(fmt::format("--set {}: expected section.key=value", assignment));
-  const std::string section = assignment.substr(0, dot);
-  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  const bool top_level = eq != std::string::npos && assignment.substr(0, eq) == "gravity";
+  if (eq == std::string::npos || (!top_level && (dot == std::string::npos || dot > eq)))
+    throw ConfigError(
+        fmt::format("--set {}: expected section.key=value (or gravity=value)", assignment));
   const std::string value = assignment.substr(eq + 1);
   toml::table parsed;
   try {
@@ -147,6 +152,17 @@ void apply_override(toml::table& root, const std::string& assignment, Origins& o
   } catch (const toml::parse_error&) {
     parsed = toml::table{{"v", value}}; // a bare word is a string
   }
+  if (parsed.size() != 1) // "1\n[geometry]\n..." would set more than the key named
+    throw ConfigError(fmt::format("--set {}: expected one value after '=', got more TOML (a line "
+                                  "break in the value?)",
+                                  assignment.substr(0, eq)));
+  if (top_level) {
+    root.insert_or_assign("gravity", *parsed.get("v"));
+    origins.overridden.insert("gravity");
+    return;
+  }
+  const std::string section = assignment.substr(0, dot);
+  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
   if (!root.contains(section))
     root.insert(section, toml::table{});
   toml::table* table = root[section].as_table();
@@ -244,14 +260,24 @@ RunConfig load_config(const std::string& path, const std::vector<std::string>& o
     throw ConfigError(fmt::format("{}: no such config file", path));
   if (fs::is_directory(path, ec))
     throw ConfigError(fmt::format("{}: expected a config file, got a directory", path));
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw ConfigError(fmt::format("{}: cannot read the config file", path));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (buffer.str().find_first_not_of(" \t\r\n") == std::string::npos)
+    throw ConfigError(fmt::format("{}: cannot read the config file ({})", path,
+                                  errno ? std::strerror(errno) : "the stream reported an error"));
+  // Read at most max_config_bytes: a device such as /dev/zero, or a pipe, never ends.
+  std::string text(max_config_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad())
+    throw ConfigError(fmt::format("{}: cannot read the config file (read error)", path));
+  if (text.size() > max_config_bytes)
+    throw ConfigError(fmt::format("{}: expected a config file of at most {} bytes, got more (a "
+                                  "device or another kind of file?)",
+                                  path, max_config_bytes));
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw ConfigError(fmt::format("{}: the config file is empty", path));
-  return parse_config(buffer.str(), path, overrides);
+  return parse_config(text, path, overrides);
 }
 
 namespace {

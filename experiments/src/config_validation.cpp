@@ -61,6 +61,11 @@ void validate_config(const RunConfig& c, const ConfigFailure& fail) {
     const double height = s.diameter * (1 + (s.rows.size() - 1) * std::sqrt(3.0) / 2);
     if (height > g.tank_height)
       fail("soil.rows", "expected a pile lower than the tank");
+    if (s.base_y + height > g.tank_height)
+      fail("soil.base_y",
+           fmt::format("expected the pile ({:.4g} m high from base_y = {:.4g} m) inside the tank "
+                       "(0 to {:.4g} m): expected base_y <= {:.4g} m",
+                       height, s.base_y, g.tank_height, g.tank_height - height));
     if (s.diameter < l0)
       fail("soil.diameter", fmt::format("expected a grain at least l0 = {} m across", l0));
     // Under the uniform radius a grain sees its fluid only within re l0 of its centre, and the
@@ -87,6 +92,15 @@ void validate_config(const RunConfig& c, const ConfigFailure& fail) {
          fmt::format("expected no PETSc options with solver.name = '{}' (they apply to the petsc "
                      "solvers only)",
                      c.solver.name));
+  // A probe's name is a column of timeseries.csv ("p_<name>"): a comma, a quote or a line break
+  // would shift every column after it.
+  for (const auto& p : c.probes)
+    if (p.name.find_first_not_of(
+            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
+        std::string::npos)
+      fail("probes", fmt::format("probe name '{}': expected letters, digits, '_', '-' or '.' (it "
+                                 "names a column of timeseries.csv)",
+                                 p.name));
   for (std::size_t i = 0; i < c.probes.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (c.probes[i].name == c.probes[j].name)

@@ -105,7 +105,15 @@ int main(int argc, char** argv) {
   // instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
   try {
-    return run_main(argc, argv);
+    const int code = run_main(argc, argv);
+    // What a command prints (mpslab list, mpslab operators without --out) is its result: a failed
+    // write to standard output is a failure, not a success.
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << "error: cannot write to standard output\n";
+      return code == 0 ? 3 : code;
+    }
+    return code;
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";
   } catch (const std::exception& e) {

@@ -7,8 +7,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -22,6 +25,12 @@ namespace mpslab {
 namespace {
 
 class CommandError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+// A write that failed (a full disk, a closed pipe): a fault, exit code 3.
+class WriteError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
 };
@@ -67,9 +76,15 @@ double parse_number(std::string_view text, const std::string& where, std::string
 }
 
 InputCloud read_cloud(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw CommandError(path + ": expected a cloud file, got " +
+                       (std::filesystem::is_directory(path, ec) ? "a directory"
+                        : std::filesystem::exists(path, ec)     ? "a device, a pipe or a socket"
+                                                                : "no such file"));
   std::ifstream file(path);
   if (!file)
-    throw CommandError(path + ": cannot open");
+    throw CommandError(path + ": cannot open (" + std::strerror(errno) + ")");
   InputCloud input;
   std::map<std::string, std::size_t, std::less<>> column;
   std::string text;
@@ -255,10 +270,16 @@ int run_operators_command(const OperatorsCommandArguments& arguments, std::ostre
         csv << ',' << int(flags[i]);
       csv << '\n';
     }
-    if (!csv)
-      throw CommandError((arguments.out_path.empty() ? "standard output" : arguments.out_path) +
-                         ": write failed");
+    csv.flush();
+    if (file.is_open())
+      file.close();
+    if (!csv || (!arguments.out_path.empty() && !file))
+      throw WriteError((arguments.out_path.empty() ? "standard output" : arguments.out_path) +
+                       ": write failed");
     return 0;
+  } catch (const WriteError& e) {
+    err << "mpslab operators: " << e.what() << '\n';
+    return 3;
   } catch (const CommandError& e) {
     err << "mpslab operators: " << e.what() << '\n';
   } catch (const std::invalid_argument& e) {

@@ -31,7 +31,8 @@ ParticleCloud<2> read_particle_file(std::istream& in, const std::string& name,
                                     std::vector<int>* lines = nullptr);
 
 // The cloud against the run it starts (particle_file_checks.cpp): at least one fluid particle, no
-// two particles at one point, no fluid particle inside a wall or outside the domain.
+// two particles closer than half the smaller diameter, no fluid or soil particle inside a wall or
+// outside the domain.
 void check_particle_file(const ParticleCloud<2>& cloud, const std::vector<int>& lines,
                          const RunConfig& config, const std::string& path);
 void write_particle_file(const std::string& path, const ParticleCloud<2>& cloud);

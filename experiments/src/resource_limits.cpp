@@ -71,11 +71,11 @@ std::uint64_t parse_byte_count(const std::string& text, const std::string& optio
   const std::string suffix(stop, end);
   if (suffix == "K" || suffix == "k")
     scale = 1024.0;
-  else if (suffix == "M")
+  else if (suffix == "M" || suffix == "m")
     scale = 1024.0 * 1024;
-  else if (suffix == "G")
+  else if (suffix == "G" || suffix == "g")
     scale = 1024.0 * 1024 * 1024;
-  else if (suffix == "T")
+  else if (suffix == "T" || suffix == "t")
     scale = 1024.0 * 1024 * 1024 * 1024;
   else if (!suffix.empty())
     scale = -1.0;

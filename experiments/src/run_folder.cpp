@@ -6,8 +6,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 
 namespace mpslab {
 namespace fs = std::filesystem;
@@ -33,7 +40,34 @@ std::string run_file_in(const std::string& folder) {
   for (const char* f : run_files)
     if (fs::exists(fs::path(folder) / f, ec))
       return f;
-  return "";
+  // Snapshots or soil records without the files above (a run whose other files were moved away)
+  // are still a run's data: a new run would delete them.
+  std::string found;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (run_output(name) && !name.ends_with(".partial") && (found.empty() || name < found))
+      found = name;
+  }
+  return found;
+}
+
+FolderLock::FolderLock(const std::string& folder) {
+  fd_ = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0)
+    throw InputError(
+        fmt::format("{}: cannot open the run folder ({})", folder, std::strerror(errno)));
+  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    close(fd_);
+    fd_ = -1;
+    throw InputError(fmt::format("{}: another mpslab process is running in this folder: expected "
+                                 "it to finish first, or another --out",
+                                 folder));
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0)
+    close(fd_);
 }
 
 void check_new_run_folder(const std::string& folder, bool overwrite) {
@@ -46,11 +80,17 @@ void check_new_run_folder(const std::string& folder, bool overwrite) {
     if (!up.empty() && fs::exists(up, ec) && !fs::is_directory(up, ec))
       throw InputError(fmt::format("{}: cannot create the run folder ({} is a file, not a folder)",
                                    folder, up.string()));
+    if (!up.empty() && access(up.c_str(), W_OK | X_OK) != 0)
+      throw InputError(fmt::format("{}: cannot create the run folder in {} ({})", folder,
+                                   up.string(), std::strerror(errno)));
     return;
   }
   if (!fs::is_directory(folder, ec))
     throw InputError(
         fmt::format("{}: cannot create the run folder (a file is in the way)", folder));
+  if (access(folder.c_str(), W_OK | X_OK) != 0)
+    throw InputError(
+        fmt::format("{}: cannot write in the run folder ({})", folder, std::strerror(errno)));
   const std::string held = run_file_in(folder);
   if (!held.empty() && !overwrite)
     throw InputError(fmt::format(
@@ -85,9 +125,20 @@ ResumeFrom check_resume_folder(const std::string& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec))
     throw InputError(fmt::format("--resume {}: no such run folder", folder));
+  if (access(folder.c_str(), W_OK | X_OK) != 0)
+    throw InputError(fmt::format("--resume {}: cannot write in the run folder ({})", folder,
+                                 std::strerror(errno)));
   auto has = [&](const char* f) { return fs::exists(fs::path(folder) / f, ec); };
   if (!has("checkpoint.bin") && !has("timeseries.csv") && !has("summary.json"))
     return ResumeFrom::start;
+  // A complete run has nothing to resume: going on from its last checkpoint would remove its
+  // summary and write its tail again.
+  std::ifstream summary(fs::path(folder) / "summary.json");
+  const nlohmann::json status = nlohmann::json::parse(summary, nullptr, false);
+  if (status.is_object() && status.value("status", "") == "completed")
+    throw InputError(fmt::format("--resume {}: the run is complete (summary.json says "
+                                 "\"completed\"): expected an interrupted or failed run",
+                                 folder));
   for (const char* f : {"checkpoint.bin", "timeseries.csv"}) {
     const fs::path p = fs::path(folder) / f;
     if (!fs::is_regular_file(p, ec))

@@ -1,10 +1,11 @@
 // The run folder's life before and after a run (docs/architecture.md "Config, runs, outputs"):
 // what may be written where, checked before anything is written or deleted.
 //   - A new run (`--out DIR`) refuses a folder that holds a run (resolved.toml, summary.json,
-//     checkpoint.bin or timeseries.csv) unless overwrite is given; the old run's outputs are
-//     removed only after every input has been validated.
-//   - A resumed run needs resolved.toml, checkpoint.bin and timeseries.csv; nothing is touched
-//     before the checkpoint has been read and checked.
+//     checkpoint.bin, timeseries.csv, or any other output of a run) unless overwrite is given; the
+//     old run's outputs are removed only after every input has been validated.
+//   - A resumed run needs resolved.toml, checkpoint.bin and timeseries.csv, and is refused when it
+//     is complete; nothing is touched before the checkpoint has been read and checked.
+//   - One process at a time writes a run folder (FolderLock).
 //   - A failure after the folder was chosen always leaves a summary.json with "status": "failed".
 #pragma once
 
@@ -20,10 +21,25 @@ public:
   using std::invalid_argument::invalid_argument;
 };
 
+// An exclusive lock on a run folder (flock on the folder itself) for as long as the object lives:
+// two processes never write one run folder at once. Throws InputError when the folder cannot be
+// opened or another process holds the lock. Run processes a sweep starts take it too.
+class FolderLock {
+public:
+  explicit FolderLock(const std::string& folder);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+private:
+  int fd_ = -1;
+};
+
 // The default folder: runs/<config name>-<UTC timestamp>/.
 std::string default_run_folder(const std::string& config_name);
 
-// The files that make a folder hold a run; empty if it holds none.
+// The file that makes a folder hold a run (resolved.toml, summary.json, checkpoint.bin,
+// timeseries.csv, or a snapshot, soil.csv or a PPE dump); empty if it holds none.
 std::string run_file_in(const std::string& folder);
 
 // Throws InputError if `folder` cannot become a new run's folder: a file is in the way, or it

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 namespace mpslab {
 namespace {
@@ -43,6 +44,20 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder,
   RunSetup setup = prepare_run(config, folder, options); // InputError: nothing written
   if (stop_requested())
     return {130, folder, "interrupted before the run started: nothing was written"};
+  // The folder is locked, then checked again: another process may have run in it since.
+  if (!options.resume) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec); // its errors: prepare_new_run_folder's
+  }
+  std::unique_ptr<FolderLock> lock;
+  if (std::filesystem::is_directory(folder)) {
+    lock = std::make_unique<FolderLock>(folder);
+    if (!options.resume)
+      check_new_run_folder(folder, options.overwrite);
+    else if ((check_resume_folder(folder) == ResumeFrom::checkpoint) != setup.from_checkpoint)
+      throw InputError(
+          fmt::format("--resume {}: the folder changed while the run was set up", folder));
+  }
   try {
     if (setup.from_checkpoint) {
       std::error_code ec;

@@ -203,8 +203,18 @@ SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& ex
       throw ConfigError(fmt::format("{}: this [[exclude]] matches no combination of the sweep: "
                                     "expected values that the [sweep] lists hold",
                                     e.where));
+  // A --set of a swept key would make every value of that axis the same run.
+  for (const auto& e : extra) {
+    const std::string key = e.substr(0, e.find('='));
+    if (std::find(plan.keys.begin(), plan.keys.end(), key) != plan.keys.end())
+      throw ConfigError(fmt::format("--set {}: {} sweeps '{}': expected the key in [sweep] or in "
+                                    "--set, not both",
+                                    e, path, key));
+  }
   // Every combination must make a valid config: unknown keys and wrong types fail before anything
-  // runs. Its resolved config is what a finished run must have been run with to be reused.
+  // runs. Its resolved config is what a finished run must have been run with to be reused; two
+  // runs with one resolved config would compute the same thing twice.
+  std::map<std::string, std::string> run_of_config;
   for (auto& run : plan.runs) {
     std::vector<std::string> all = run.overrides;
     all.insert(all.end(), extra.begin(), extra.end());
@@ -214,6 +224,12 @@ SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& ex
     } catch (const ConfigError& e) {
       throw ConfigError(fmt::format("{}: run '{}': {}", path, run.name, e.what()));
     }
+    const auto [same, fresh] = run_of_config.emplace(run.resolved, run.name);
+    if (!fresh)
+      throw ConfigError(fmt::format("{}: runs '{}' and '{}' resolve to the same config (a swept "
+                                    "value that the base config or a --set overrides?): expected "
+                                    "every combination to be a different run",
+                                    path, same->second, run.name));
   }
   return plan;
 }

@@ -18,10 +18,16 @@ void validate_time_and_output(const RunConfig& c, const ConfigFailure& fail) {
     fail("time.dt_max", fmt::format("expected dt_max >= {:g} s", min_time_step));
   if (!t.adaptive && t.dt < min_time_step)
     fail("time.dt", fmt::format("expected a fixed dt >= {:g} s, got {:g} s", min_time_step, t.dt));
-  if (!t.adaptive && t.max_steps == 0 && t.end / t.dt > max_steps)
-    fail("time.dt", fmt::format("expected at most {:g} steps (time.end / dt), got {:.3g} with dt = "
-                                "{:g} s and end = {:g} s: expected dt >= {:g} s, or time.max_steps",
-                                max_steps, t.end / t.dt, t.dt, t.end, t.end / max_steps));
+  // A fixed dt takes end / dt steps; an adaptive one never exceeds dt_max, so at least end /
+  // dt_max.
+  const double step_bound = t.adaptive ? t.dt_max : t.dt;
+  if (t.max_steps == 0 && t.end / step_bound > max_steps)
+    fail(t.adaptive ? "time.dt_max" : "time.dt",
+         fmt::format("expected at most {:g} steps (time.end / {}), got {:.3g} with {} = {:g} s and "
+                     "end = {:g} s: expected {} >= {:g} s, or time.max_steps",
+                     max_steps, t.adaptive ? "dt_max" : "dt", t.end / step_bound,
+                     t.adaptive ? "dt_max" : "dt", step_bound, t.end, t.adaptive ? "dt_max" : "dt",
+                     t.end / max_steps));
   if (o.timeseries_interval < min_time_step || t.end / o.timeseries_interval > max_series_rows)
     fail("output.timeseries_interval",
          fmt::format("expected at most {:g} rows over time.end = {:g} s and an interval >= {:g} s: "
