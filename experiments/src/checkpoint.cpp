@@ -14,8 +14,9 @@ namespace {
 
 constexpr std::uint64_t magic = 0x4b43424c5350534dULL; // "MSPSLBCK"
 // 2: the run record keeps the neighbour pairs; 3: the payload's size and checksum, and the hash of
-// the resolved config, in the header.
-constexpr std::uint32_t version = 3;
+// the resolved config, in the header; 4: the hashes of the time series, soil.csv and snapshots
+// written so far.
+constexpr std::uint32_t version = 4;
 
 // magic, version, payload size, payload checksum, config hash.
 constexpr std::size_t header_size = 8 + 4 + 8 + 8 + 8;
@@ -103,19 +104,20 @@ StateReader read_checkpoint(const std::string& path, const RunConfig& config) {
                              "{}); expected the file as written",
                              hex64(checksum), hex64(fnv1a_64(payload))));
   const std::string resolved = to_toml(config);
-  if (config_hash != fnv1a_64(resolved))
-    throw refuse("the checkpoint was written with another config than this folder's "
-                 "resolved.toml (the config hashes differ)");
   StateReader in{std::string(payload)};
+  std::string written_config;
   try {
-    std::string written_config;
     in.get(written_config);
-    if (written_config != resolved)
-      throw refuse("the checkpoint was written with another config than this folder's "
-                   "resolved.toml");
   } catch (const std::runtime_error& e) {
     throw refuse(e.what());
   }
+  if (written_config != resolved)
+    throw refuse("the checkpoint was written with another config than this folder's "
+                 "resolved.toml (the config hashes differ)");
+  // The payload (checked above) holds this very config: a hash that disagrees is a damaged header.
+  if (config_hash != fnv1a_64(resolved))
+    throw refuse("the checkpoint's header is corrupt: its config hash does not match the config "
+                 "its payload holds");
   return in;
 }
 

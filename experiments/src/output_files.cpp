@@ -1,11 +1,14 @@
 #include "experiments/src/output_files.hpp"
 
+#include "experiments/src/hashing.hpp"
+
 #include <fmt/format.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 namespace mpslab {
@@ -107,6 +110,7 @@ void SnapshotWriter::write(const ParticleCloud<2>& c, double time,
   write_file_atomically(folder_ + "/" + file, out);
 
   entries_.emplace_back(time, file);
+  hashes_.push_back(fnv1a_64(out));
   std::string pvd =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
   for (const auto& [t, f] : entries_)
@@ -122,8 +126,27 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, std::vector<std::str
   out_.open(path);
   if (!out_)
     throw std::runtime_error(write_error(path, "cannot write"));
-  out_ << fmt::format("{}\n", fmt::join(columns_, ","));
+  const std::string header = fmt::format("{}\n", fmt::join(columns_, ","));
+  out_ << header;
+  hash_ = fnv1a_64(header);
   check("write failed");
+}
+
+std::uint64_t file_prefix_hash(const std::string& path, std::uintmax_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = fnv1a_64_basis;
+  std::string block(1 << 16, '\0');
+  std::uintmax_t left = bytes;
+  while (in && left > 0) {
+    in.read(block.data(),
+            static_cast<std::streamsize>(std::min<std::uintmax_t>(left, block.size())));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    h = fnv1a_64(std::string_view(block.data(), got), h);
+    left -= got;
+  }
+  if (left > 0)
+    throw std::invalid_argument(fmt::format("{}: cannot read its first {} bytes", path, bytes));
+  return h;
 }
 
 void reopen_for_append(const std::string& path, std::uintmax_t bytes, std::ofstream& out) {
@@ -139,8 +162,8 @@ void reopen_for_append(const std::string& path, std::uintmax_t bytes, std::ofstr
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const std::string& path, std::vector<std::string> columns,
-                                   std::uintmax_t bytes)
-    : path_(path), columns_(std::move(columns)) {
+                                   std::uintmax_t bytes, std::uint64_t hash)
+    : path_(path), columns_(std::move(columns)), hash_(hash) {
   reopen_for_append(path, bytes, out_);
 }
 
@@ -177,8 +200,10 @@ void TimeSeriesWriter::write(const std::vector<double>& values) {
       line += ',';
     line += std::isnan(values[k]) ? std::string("nan") : fmt::format("{:.10g}", values[k]);
   }
+  line += '\n';
   errno = 0;
-  out_ << line << '\n';
+  out_ << line;
+  hash_ = fnv1a_64(line, hash_);
   check("write failed, the file is incomplete");
 }
 

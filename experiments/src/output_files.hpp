@@ -39,23 +39,36 @@ public:
              const std::vector<ScalarField>& extra = {});
   std::size_t count() const { return entries_.size(); }
   const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
-  void restore(std::vector<std::pair<double, std::string>> entries) {
+  // The FNV-1a hash of each snapshot file as written (hashing.hpp), for the checkpoint.
+  const std::vector<std::uint64_t>& hashes() const { return hashes_; }
+  void restore(std::vector<std::pair<double, std::string>> entries,
+               std::vector<std::uint64_t> hashes) {
     entries_ = std::move(entries);
+    hashes_ = std::move(hashes);
   }
 
 private:
   std::string folder_, stem_;
   std::vector<std::pair<double, std::string>> entries_;
+  std::vector<std::uint64_t> hashes_;
 };
+
+// The FNV-1a hash of the first `bytes` bytes of a file; throws std::invalid_argument naming the
+// file when it cannot be read that far.
+std::uint64_t file_prefix_hash(const std::string& path, std::uintmax_t bytes);
 
 // A CSV with a fixed header; values that do not apply are written as NaN, never made up. Every
 // write, flush and the close are checked: a failure throws std::runtime_error naming the file.
 class TimeSeriesWriter {
 public:
   TimeSeriesWriter(const std::string& path, std::vector<std::string> columns);
-  // Resumes a file: keeps its first `bytes` bytes (what a checkpoint had written) and appends.
-  TimeSeriesWriter(const std::string& path, std::vector<std::string> columns, std::uintmax_t bytes);
+  // Resumes a file: keeps its first `bytes` bytes (what a checkpoint had written, of FNV-1a hash
+  // `hash`) and appends.
+  TimeSeriesWriter(const std::string& path, std::vector<std::string> columns, std::uintmax_t bytes,
+                   std::uint64_t hash);
   std::uintmax_t bytes_written();
+  // The FNV-1a hash of everything written to the file (hashing.hpp), for the checkpoint.
+  std::uint64_t hash() const { return hash_; }
   void write(const std::vector<double>& values);
   void flush();
   void close();
@@ -66,6 +79,7 @@ private:
   std::string path_;
   std::ofstream out_;
   std::vector<std::string> columns_;
+  std::uint64_t hash_;
 };
 
 } // namespace mpslab

@@ -25,12 +25,15 @@ void check_particle_file(const ParticleCloud<2>& cloud, const std::vector<int>& 
     return std::pair(x[a].x(), x[a].y()) < std::pair(x[b].x(), x[b].y());
   });
   // Two particles closer than half the smaller diameter sit on one another: the kernel weight
-  // re/r - 1 of the pair alone exceeds the whole reference number density.
+  // re/r - 1 of the pair alone exceeds the whole reference number density. Grains among
+  // themselves are the DEM's to check.
   const double reach = *std::max_element(cloud.diameter.begin(), cloud.diameter.end()) / 2;
   for (std::size_t k = 0; k < order.size(); ++k)
     for (std::size_t m = k + 1; m < order.size() && x[order[m]].x() - x[order[k]].x() < reach;
          ++m) {
       const std::size_t a = order[k], b = order[m];
+      if (cloud.kind[a] == ParticleKind::soil && cloud.kind[b] == ParticleKind::soil)
+        continue; // overlapping grains: the DEM checks of the soil (methods/dem_validation.hpp)
       const double r = (x[a] - x[b]).norm();
       const double limit = std::min(cloud.diameter[a], cloud.diameter[b]) / 2;
       if (r >= limit)

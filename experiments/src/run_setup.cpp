@@ -1,6 +1,7 @@
 #include "experiments/src/run_setup.hpp"
 
 #include "experiments/src/checkpoint.hpp"
+#include "experiments/src/output_files.hpp"
 #include "experiments/src/particle_file.hpp"
 #include "experiments/src/resource_limits.hpp"
 #include "experiments/src/run_folder.hpp"
@@ -21,12 +22,16 @@ void load_checkpoint(const RunConfig& config, const std::string& folder, RunSetu
   StateReader in = read_checkpoint(path, config);
   try {
     in.get(s.series_bytes);
+    in.get(s.series_hash);
     loop_fields(in, s.loop, s.last);
     load_cloud(in, s.cloud);
     s.step->load(in);
     s.record->load(in);
     s.soil->load(in, folder);
     in.get(s.snapshot_entries);
+    in.get(s.snapshot_hashes);
+    if (s.snapshot_hashes.size() != s.snapshot_entries.size())
+      throw std::runtime_error("a hash for every snapshot expected");
     if (!in.done())
       throw std::runtime_error(fmt::format("{} bytes left over after the state", in.remaining()));
   } catch (const InputError&) {
@@ -41,6 +46,25 @@ void load_checkpoint(const RunConfig& config, const std::string& folder, RunSetu
     throw InputError(fmt::format("{}: {} bytes, shorter than the {} bytes the checkpoint had "
                                  "written: expected the file as the interrupted run left it",
                                  series, ec ? 0 : size, s.series_bytes));
+  // What the resumed run continues must be what the checkpoint saw: the time series up to its
+  // point, and every snapshot written before it.
+  if (file_prefix_hash(series, s.series_bytes) != s.series_hash)
+    throw InputError(fmt::format("{}: its first {} bytes differ from those the checkpoint had "
+                                 "written (the FNV-1a hashes differ): expected the file as the "
+                                 "interrupted run left it",
+                                 series, s.series_bytes));
+  for (std::size_t k = 0; k < s.snapshot_entries.size(); ++k) {
+    const std::string file = folder + "/" + s.snapshot_entries[k].second;
+    const auto bytes = std::filesystem::file_size(file, ec);
+    if (ec)
+      throw InputError(fmt::format("{}: missing, expected the snapshot the interrupted run wrote "
+                                   "at t = {:g} s",
+                                   file, s.snapshot_entries[k].first));
+    if (file_prefix_hash(file, bytes) != s.snapshot_hashes[k])
+      throw InputError(fmt::format("{}: differs from the snapshot the interrupted run wrote (the "
+                                   "FNV-1a hashes differ): expected the file as it was written",
+                                   file));
+  }
 }
 
 void prepare(const RunConfig& config, const std::string& folder, const RunOptions& options,

@@ -55,7 +55,9 @@ struct RunSetup {
   LoopState loop;
   StepReport last;
   std::uintmax_t series_bytes = 0;
+  std::uint64_t series_hash = 0;
   std::vector<std::pair<double, std::string>> snapshot_entries;
+  std::vector<std::uint64_t> snapshot_hashes;
 };
 
 RunSetup prepare_run(const RunConfig& config, const std::string& folder, const RunOptions& options);

@@ -111,8 +111,9 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
                               at, config.time.end));
   const std::vector<std::string> columns = series_columns(config);
   TimeSeriesWriter series =
-      s.from_checkpoint ? TimeSeriesWriter(folder + "/timeseries.csv", columns, s.series_bytes)
-                        : TimeSeriesWriter(folder + "/timeseries.csv", columns);
+      s.from_checkpoint
+          ? TimeSeriesWriter(folder + "/timeseries.csv", columns, s.series_bytes, s.series_hash)
+          : TimeSeriesWriter(folder + "/timeseries.csv", columns);
   SnapshotWriter snapshots(folder, "snapshot");
   const std::vector<double> snapshot_at = snapshot_times(config.output, config.time.end);
   const double interval = config.output.timeseries_interval;
@@ -158,16 +159,18 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   auto save_checkpoint = [&] {
     StateWriter out;
     out.put(series.bytes_written());
+    out.put(series.hash());
     loop_fields(out, loop, last);
     save_cloud(out, cloud);
     step.save(out);
     record.save(out);
     soil.save(out);
     out.put(snapshots.entries());
+    out.put(snapshots.hashes());
     write_checkpoint(folder + "/checkpoint.bin", config, out);
   };
   if (s.from_checkpoint) {
-    snapshots.restore(s.snapshot_entries);
+    snapshots.restore(s.snapshot_entries, s.snapshot_hashes);
   } else {
     loop.initial_area = alpha_shape_area(fluid_positions(cloud), config.policies.alpha_radius * l0);
     write_row(0.0, 0.0);

@@ -1,5 +1,6 @@
 #include "experiments/src/soil_coupling.hpp"
 
+#include "experiments/src/hashing.hpp"
 #include "experiments/src/output_files.hpp"
 
 #include <fmt/format.h>
@@ -56,8 +57,10 @@ bool SoilCoupling::start(const RunConfig& config, ParticleCloud<2>& cloud,
   errno = 0;
   csv_.open(csv_path_);
   check_csv("cannot write");
-  csv_ << "t,id,group,x,y,angle,u,v,omega,hydro_fx,hydro_fy,hydro_torque,contact_fx,contact_fy,"
-          "contact_torque\n";
+  const std::string header = "t,id,group,x,y,angle,u,v,omega,hydro_fx,hydro_fy,hydro_torque,"
+                             "contact_fx,contact_fy,contact_torque\n";
+  csv_ << header;
+  csv_hash_ = fnv1a_64(header);
   check_csv("write failed");
   return true;
 }
@@ -84,6 +87,7 @@ void SoilCoupling::save(StateWriter& out) {
   if (ec)
     throw std::runtime_error(fmt::format("{}: cannot read its size ({})", csv_path_, ec.message()));
   out.put(static_cast<std::uintmax_t>(size));
+  out.put(csv_hash_);
 }
 
 void SoilCoupling::load(StateReader& in, const std::string& folder) {
@@ -98,6 +102,7 @@ void SoilCoupling::load(StateReader& in, const std::string& folder) {
   in.get(block_duration_);
   advanced_ = true;
   in.get(csv_bytes_);
+  in.get(csv_hash_);
   csv_path_ = folder + "/soil.csv";
   std::error_code ec;
   const auto size = std::filesystem::file_size(csv_path_, ec);
@@ -109,6 +114,11 @@ void SoilCoupling::load(StateReader& in, const std::string& folder) {
         "{}: {} bytes, shorter than the {} bytes the checkpoint had written: expected the file "
         "as the interrupted run left it",
         csv_path_, size, csv_bytes_));
+  if (file_prefix_hash(csv_path_, csv_bytes_) != csv_hash_)
+    throw std::invalid_argument(fmt::format(
+        "{}: its first {} bytes differ from those the checkpoint had written (the FNV-1a hashes "
+        "differ): expected the file as the interrupted run left it",
+        csv_path_, csv_bytes_));
 }
 
 void SoilCoupling::reopen() {
@@ -150,12 +160,16 @@ void SoilCoupling::advance(ParticleCloud<2>& cloud, const MpsStep& step, double 
 void SoilCoupling::write_records(double t) {
   if (!integrator_)
     return;
-  for (const auto& b : integrator_->body_records())
-    csv_ << fmt::format("{:.6g},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:."
-                        "6g},{:.6g},{:.6g},{:.6g}\n",
-                        t, b.id, b.group, b.x, b.y, b.angle, b.u, b.v, b.omega,
-                        b.hydrodynamic_force.x(), b.hydrodynamic_force.y(), b.hydrodynamic_torque,
-                        b.contact_force.x(), b.contact_force.y(), b.contact_torque);
+  for (const auto& b : integrator_->body_records()) {
+    const std::string row =
+        fmt::format("{:.6g},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:."
+                    "6g},{:.6g},{:.6g},{:.6g}\n",
+                    t, b.id, b.group, b.x, b.y, b.angle, b.u, b.v, b.omega,
+                    b.hydrodynamic_force.x(), b.hydrodynamic_force.y(), b.hydrodynamic_torque,
+                    b.contact_force.x(), b.contact_force.y(), b.contact_torque);
+    csv_ << row;
+    csv_hash_ = fnv1a_64(row, csv_hash_);
+  }
   check_csv("write failed, the file is incomplete");
 }
 

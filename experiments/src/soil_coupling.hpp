@@ -67,6 +67,7 @@ private:
   std::ofstream csv_;
   std::string csv_path_;
   std::uintmax_t csv_bytes_ = 0; // soil.csv's length in the checkpoint being resumed
+  std::uint64_t csv_hash_ = 0;   // FNV-1a of what soil.csv holds (hashing.hpp)
   void check_csv(const char* what);
   double dem_seconds_ = 0.0, displaced_volume_ = 0.0, gravity_ = 0.0;
   bool advanced_ = false; // a step has handed the soil its load
