@@ -112,6 +112,13 @@ void validate_config(const RunConfig& c, const ConfigFailure& fail) {
     fail("solver.petsc_options", why);
   if (c.solver.tolerance >= 1.0)
     fail("solver.tolerance", "expected a relative tolerance below 1");
+  // Double precision carries about 16 digits; rounding in the matrix-vector products leaves a
+  // relative residual of some 1e-15 that no iteration removes.
+  if (c.solver.tolerance < 1e-14)
+    fail("solver.tolerance",
+         fmt::format("expected a relative tolerance >= 1e-14 (a double-precision residual stalls "
+                     "near 1e-15), got {:g}",
+                     c.solver.tolerance));
 }
 
 } // namespace mpslab

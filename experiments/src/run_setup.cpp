@@ -7,6 +7,8 @@
 #include "experiments/src/run_folder.hpp"
 #include "experiments/src/scenario.hpp"
 #include "experiments/src/step_settings.hpp"
+#include "linear_solvers/linear_solver.hpp"
+#include "linear_solvers/petsc_session.hpp"
 
 #include <fmt/format.h>
 
@@ -67,21 +69,47 @@ void load_checkpoint(const RunConfig& config, const std::string& folder, RunSetu
   }
 }
 
+ParticleCloud<2> checked_cloud(const RunConfig& config, std::uint64_t max_memory) {
+  check_run_memory(estimated_particles(config), max_memory,
+                   config.source_path + ": [geometry] and particles.l0");
+  ParticleCloud<2> cloud = build_scenario(config);
+  check_run_memory(static_cast<double>(cloud.size()), max_memory,
+                   config.particles.file.empty() ? config.source_path : config.particles.file);
+  return cloud;
+}
+
+// PETSc reads solver.petsc_options only when it sets a solver up: a KSP or PC type it does not
+// know would stop the run at its first step. A solver set up on a 2 x 2 matrix finds them first.
+void check_petsc_options(const RunConfig& config, const LinearSolverSettings& settings) {
+  if (config.solver.name.rfind("petsc", 0) != 0 || !PetscSession::active())
+    return;
+  SparseMatrix trial(2, 2);
+  trial.insert(0, 0) = 2.0;
+  trial.insert(1, 1) = 2.0;
+  trial.makeCompressed();
+  try {
+    make_linear_solver(settings)->compute(trial, MatrixSymmetry::symmetric);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: key 'solver.petsc_options' ({}): PETSc cannot set a solver "
+                                 "up with them ({}): expected KSP and PC types and options that "
+                                 "PETSc knows, e.g. -ppe_ksp_type gmres -ppe_pc_type ilu",
+                                 config.source_path, fmt::join(config.solver.petsc_options, " "),
+                                 e.what()));
+  }
+}
+
 void prepare(const RunConfig& config, const std::string& folder, const RunOptions& options,
              RunSetup& s) {
   if (options.resume)
     s.from_checkpoint = check_resume_folder(folder) == ResumeFrom::checkpoint;
   else
     check_new_run_folder(folder, options.overwrite);
-  check_run_memory(estimated_particles(config), options.max_memory,
-                   config.source_path + ": [geometry] and particles.l0");
-  s.cloud = build_scenario(config);
-  check_run_memory(static_cast<double>(s.cloud.size()), options.max_memory,
-                   config.particles.file.empty() ? config.source_path : config.particles.file);
+  s.cloud = checked_cloud(config, options.max_memory);
   s.record = std::make_unique<RunRecord>(config, s.cloud);
   const double wall_thickness =
       wall_layer_count(config.geometry, config.policies.re_lap) * config.particles.l0;
   s.settings = mps_settings(config, wall_thickness);
+  check_petsc_options(config, s.settings.solver);
   s.soil = std::make_unique<SoilCoupling>(config, s.cloud); // validates the soil
   if (s.from_checkpoint) {
     s.step = std::make_unique<MpsStep>(s.settings, s.cloud);
@@ -92,13 +120,11 @@ void prepare(const RunConfig& config, const std::string& folder, const RunOption
   }
 }
 
-} // namespace
-
-RunSetup prepare_run(const RunConfig& config, const std::string& folder,
-                     const RunOptions& options) {
-  RunSetup s;
+// Runs `check`, turning whatever it throws into an InputError that names where the input came from.
+template <class Check>
+void as_input_error(const RunConfig& config, Check&& check) {
   try {
-    prepare(config, folder, options, s);
+    check();
   } catch (const InputError&) {
     throw;
   } catch (const std::bad_alloc&) {
@@ -117,7 +143,22 @@ RunSetup prepare_run(const RunConfig& config, const std::string& folder,
   } catch (const std::exception& e) { // a particle file, a front reference, ...
     throw InputError(e.what());
   }
+}
+
+} // namespace
+
+RunSetup prepare_run(const RunConfig& config, const std::string& folder,
+                     const RunOptions& options) {
+  RunSetup s;
+  as_input_error(config, [&] { prepare(config, folder, options, s); });
   return s;
+}
+
+void check_run_inputs(const RunConfig& config, std::uint64_t max_memory) {
+  as_input_error(config, [&] {
+    ParticleCloud<2> cloud = checked_cloud(config, max_memory);
+    const SoilCoupling soil(config, cloud); // validates the soil
+  });
 }
 
 } // namespace mpslab

@@ -62,4 +62,9 @@ struct RunSetup {
 
 RunSetup prepare_run(const RunConfig& config, const std::string& folder, const RunOptions& options);
 
+// The checks of the first phase that need no folder (a sweep makes them for every run before any
+// runs): the memory estimated, the particles built or read and checked, the soil validated.
+// Throws InputError.
+void check_run_inputs(const RunConfig& config, std::uint64_t max_memory);
+
 } // namespace mpslab

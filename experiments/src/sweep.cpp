@@ -5,6 +5,7 @@
 
 #include "experiments/src/config.hpp"
 #include "experiments/src/output_files.hpp"
+#include "experiments/src/run_folder.hpp"
 
 #include <fmt/format.h>
 
@@ -80,9 +81,15 @@ bool finished_run(const std::string& folder, const std::string& resolved) {
 int run_sweep(const SweepPlan& plan, const SweepOptions& o) {
   const fs::path folder = o.folder.empty() ? fs::path("runs") / plan.name : fs::path(o.folder);
   std::error_code ec;
+  if (fs::is_directory(folder, ec) && !run_file_in(folder.string()).empty())
+    throw std::invalid_argument(fmt::format(
+        "{}: the folder holds a run ({}): expected a sweep folder, or an empty or new one",
+        folder.string(), run_file_in(folder.string())));
   fs::create_directories(folder, ec);
   if (ec || !fs::is_directory(folder))
-    throw std::invalid_argument(fmt::format("{}: cannot create the sweep folder", folder.string()));
+    throw std::invalid_argument(
+        fmt::format("{}: cannot create the sweep folder ({})", folder.string(),
+                    ec ? ec.message() : std::string("a file is in the way")));
   if (o.jobs > 1 && !std::getenv("OMP_NUM_THREADS"))
     setenv("OMP_NUM_THREADS", "1", 1); // one core per run
 

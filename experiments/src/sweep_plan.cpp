@@ -1,9 +1,12 @@
 // Reading a sweep file into its plan (sweep.hpp): the axes, their values (no value twice, compared
 // as numbers where they are numbers), the [[exclude]] tables (each must match a combination), the
 // combination count (bounded before anything is expanded), the folder names (shortened with a hash
-// when too long) and the resolved config of every run.
+// when too long), the resolved config of every run (no two alike, no --set of a swept key), and
+// each run's particles, soil and memory checked as the run would check them.
 #include "experiments/src/config.hpp"
 #include "experiments/src/hashing.hpp"
+#include "experiments/src/run_folder.hpp"
+#include "experiments/src/run_setup.hpp"
 #include "experiments/src/sweep.hpp"
 
 #include <fmt/format.h>
@@ -55,6 +58,21 @@ std::string folder_safe(const std::string& text) {
   if (out.size() > max_run_folder_name)
     out = out.substr(0, max_run_folder_name - 18) + "~" + hex64(fnv1a_64(out)).substr(0, 16);
   return out;
+}
+
+// What the particles, the soil and the memory of a run depend on: runs that agree here share the
+// checks of check_run_inputs.
+std::string scenario_key(const RunConfig& c) {
+  RunConfig key;
+  key.source_path = c.source_path;
+  key.gravity = c.gravity;
+  key.geometry = c.geometry;
+  key.particles = c.particles;
+  key.fluid = c.fluid;
+  key.soil = c.soil;
+  key.dem = c.dem;
+  key.policies.re_lap = c.policies.re_lap;
+  return to_toml(key);
 }
 
 struct Exclusion {
@@ -203,10 +221,12 @@ SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& ex
       throw ConfigError(fmt::format("{}: this [[exclude]] matches no combination of the sweep: "
                                     "expected values that the [sweep] lists hold",
                                     e.where));
-  // A --set of a swept key would make every value of that axis the same run.
+  // A --set of a key swept over several values would make all of them the same run (a single value
+  // may be overridden: the reports name it "V in the sweep, W used").
   for (const auto& e : extra) {
     const std::string key = e.substr(0, e.find('='));
-    if (std::find(plan.keys.begin(), plan.keys.end(), key) != plan.keys.end())
+    const auto axis = std::find(plan.keys.begin(), plan.keys.end(), key);
+    if (axis != plan.keys.end() && values[axis - plan.keys.begin()].size() > 1)
       throw ConfigError(fmt::format("--set {}: {} sweeps '{}': expected the key in [sweep] or in "
                                     "--set, not both",
                                     e, path, key));
@@ -215,13 +235,20 @@ SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& ex
   // runs. Its resolved config is what a finished run must have been run with to be reused; two
   // runs with one resolved config would compute the same thing twice.
   std::map<std::string, std::string> run_of_config;
+  std::set<std::string> checked_scenarios;
   for (auto& run : plan.runs) {
     std::vector<std::string> all = run.overrides;
     all.insert(all.end(), extra.begin(), extra.end());
     all.push_back("output.progress=false");
     try {
-      run.resolved = to_toml(load_config(plan.base, all));
+      const RunConfig config = load_config(plan.base, all);
+      run.resolved = to_toml(config);
+      // The particles, the soil and the memory are checked once per scenario, as a run would.
+      if (checked_scenarios.insert(scenario_key(config)).second)
+        check_run_inputs(config, 0);
     } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("{}: run '{}': {}", path, run.name, e.what()));
+    } catch (const InputError& e) {
       throw ConfigError(fmt::format("{}: run '{}': {}", path, run.name, e.what()));
     }
     const auto [same, fresh] = run_of_config.emplace(run.resolved, run.name);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The command line as a user meets it: exit codes 0 / 2, messages naming file, line and key, nothing written for
-# bad input, --version, list.
+# The command line as a user meets it: exit codes 0 / 2 / 3, messages naming file, line and key, nothing written
+# for bad input, --version, list, operators (devices, failed writes).
 set -u
 mpslab=$1
 src=$2
@@ -54,4 +54,19 @@ sys.exit(0 if ok else 1)
 PY
 printf 'x,y,diameter,kind,u,v,p\n0,0,0.01,gas,0,0,0\n' >"$work/badcloud.csv"
 expect 2 "badcloud.csv" -- "$mpslab" operators "$work/badcloud.csv" --out "$work/bad.csv"
+# Devices, missing files and failed writes: a device is refused before it is read (it never ends), a write that
+# fails is a fault (exit 3), also on standard output.
+expect 2 "/dev/zero: expected a cloud file, got a device" -- "$mpslab" operators /dev/zero
+expect 2 "no_such.csv: expected a cloud file, got no such file" -- "$mpslab" operators "$work/no_such.csv"
+expect 3 "/dev/full: write failed" -- "$mpslab" operators "$work/cloud.csv" --out /dev/full
+expect 3 "cannot write to standard output" -- bash -c "'$mpslab' list >/dev/full"
+expect 3 "cannot write to standard output" -- bash -c "'$mpslab' operators '$work/cloud.csv' >/dev/full"
+# A --set value is one TOML value: more (after a line break) is refused, not dropped.
+expect 2 "expected one value after '='" -- "$mpslab" run "$src/tests/bad_inputs/valid.toml" --out "$work/two" \
+  --set "$(printf 'time.end=0.01\n[geometry]\ntank_width=-1')"
+[ -e "$work/two" ] && { echo "FAILED: a run folder was written for a two-value --set"; fail=1; }
+# gravity is a top-level key: --set gravity=value sets it.
+expect 0 "run complete" -- "$mpslab" run "$src/tests/bad_inputs/valid.toml" --out "$work/g" --set gravity=5 \
+  --set time.end=0.002 --set output.progress=false
+grep -q '^gravity = 5' "$work/g/resolved.toml" || { echo "FAILED: --set gravity=5 not in resolved.toml"; fail=1; }
 exit $fail

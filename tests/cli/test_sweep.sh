@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # mpslab sweep end to end: a tiny sweep of 4 runs (a few steps each) runs; a killed sweep resumes without
 # redoing finished runs; shards 1/2 and 2/2 together cover the product exactly; bad sweep files fail before
-# anything runs (duplicates, malformed or unmatched excludes, too many combinations, malformed shards); another
-# --set reruns finished runs; long folder names are cut with a hash; two sweeps at once never run one run twice;
+# anything runs (duplicates, malformed or unmatched excludes, too many combinations, malformed shards, a --set of a
+# swept key, values that resolve to one config, runs a run would refuse: a bad particle file, too much memory);
+# another --set reruns finished runs; long folder names are cut with a hash; two sweeps at once never run one run twice;
 # a combination that cannot run (CG on an EMPS matrix) is reported and the others go on; SIGTERM reaches the runs.
 set -u
 mpslab=$1
@@ -85,6 +86,33 @@ bad too_many '[sweep]
 "policies.re_n" = [2.0, 2.1, 2.2, 2.3, 2.4, 2.5, 2.6, 2.7, 2.8, 2.9]
 "policies.re_lap" = [3.0, 3.1, 3.2, 3.3, 3.4, 3.5, 3.6, 3.7, 3.8, 3.9]
 "policies.area_c" = [0.9, 0.91, 0.92, 0.93, 0.94, 0.95, 0.96, 0.97, 0.98, 0.99]' "has 10000000 combinations, more than the limit of 10000"
+# A --set of a swept key, or values that resolve to one config, would run one run twice under two names.
+out=$("$mpslab" sweep "$work/tiny.sweep.toml" --out "$work/bad_set_swept" --set policies.constraint=density 2>&1); rc=$?
+check '[ $rc -eq 2 ] && grep -q "sweeps .policies.constraint.: expected the key in \[sweep\] or in --set, not both" <<<"$out" && [ ! -e "$work/bad_set_swept" ]' \
+  "--set of a swept key -> exit 2"
+printf 'kind,diameter,density,x,y,u,v,group\nfluid,0.01,1000,0.1,0.1,0,0,-1\nfluid,0.01,1000,0.11,0.1,0,0,-1\n' \
+  >"$work/two.csv"
+printf '[geometry]\ntank_width = 0.6\ntank_height = 0.4\n[particles]\nl0 = 0.01\nfile = "two.csv"\n[time]\nend = 0.01\n' \
+  >"$work/two.toml"
+printf 'base = "two.toml"\n[sweep]\n"particles.file" = ["two.csv", "./two.csv"]\n' >"$work/same.sweep.toml"
+out=$("$mpslab" sweep "$work/same.sweep.toml" --out "$work/bad_same" 2>&1); rc=$?
+check '[ $rc -eq 2 ] && grep -q "resolve to the same config" <<<"$out" && [ ! -e "$work/bad_same" ]' \
+  "two sweep values that resolve to one config (two.csv, ./two.csv) -> exit 2"
+# Runs whose particles, soil or memory a run would refuse are refused when the sweep is read: nothing runs.
+printf 'base = "%s"\n[sweep]\n"policies.re_n" = [2.1, 3.1]\n' "$src/tests/bad_inputs/cloud_fluid_in_wall.toml" \
+  >"$work/badcloud.sweep.toml"
+out=$("$mpslab" sweep "$work/badcloud.sweep.toml" --out "$work/bad_cloud" 2>&1); rc=$?
+check '[ $rc -eq 2 ] && grep -q "run .re_n=2.1.: .*cloud_fluid_in_wall.csv:3: a fluid particle .* inside a wall" <<<"$out" && [ ! -e "$work/bad_cloud" ]' \
+  "a sweep over a bad particle file -> exit 2 before anything runs"
+printf 'base = "%s"\n[sweep]\n"particles.l0" = [0.02, 7e-5]\n' "$src/tests/bad_inputs/valid.toml" >"$work/memory.sweep.toml"
+out=$("$mpslab" sweep "$work/memory.sweep.toml" --out "$work/bad_memory" 2>&1); rc=$?
+check '[ $rc -eq 2 ] && grep -qE "run .l0=7e-05.: .*(the run needs about .* GB|expected at most 5e7 lattice cells)" <<<"$out" && [ ! -e "$work/bad_memory" ]' \
+  "a sweep with a run too large for the memory -> exit 2 before anything runs"
+# A sweep into a folder that holds a run is refused.
+mkdir -p "$work/a_run" && echo "t" >"$work/a_run/timeseries.csv"
+out=$("$mpslab" sweep "$work/tiny.sweep.toml" --out "$work/a_run" 2>&1); rc=$?
+check '[ $rc -eq 2 ] && grep -q "the folder holds a run (timeseries.csv)" <<<"$out" && [ "$(ls "$work/a_run")" = "timeseries.csv" ]' \
+  "a sweep into a run folder -> exit 2"
 for shard in 1.5/2 1/2/3 1/2x 0/2 3/2 /2 1/; do
   out=$("$mpslab" sweep "$work/tiny.sweep.toml" --out "$work/bad_shard" --shard "$shard" 2>&1); rc=$?
   check '[ $rc -eq 2 ] && grep -q -- "--shard $shard: expected" <<<"$out" && [ ! -e "$work/bad_shard" ]' \
@@ -152,7 +180,9 @@ TOML
 check '[ $? -eq 0 ]' "with the combination excluded the sweep runs"
 check 'grep -q "3 ran (0 failed)" "$work/refuse.log"' "the three other runs ran"
 # SIGTERM to a sweep reaches its runs: each running one writes a checkpoint, and the sweep exits 130.
-"$mpslab" sweep "$work/tiny.sweep.toml" --out "$work/stopped" --jobs 2 --set particles.l0=0.01 --set time.end=1.0 \
+printf 'base = "%s/experiments/dam_break/dam_break.toml"\n[sweep]\n"policies.constraint" = ["density", "divergence"]\n' \
+  "$src" >"$work/stop.sweep.toml"
+"$mpslab" sweep "$work/stop.sweep.toml" --out "$work/stopped" --jobs 2 --set particles.l0=0.01 --set time.end=1.0 \
   --set "output.snapshot_times=[0.0]" >"$work/stopped.log" 2>&1 &
 sweep_pid=$!
 for _ in $(seq 100); do [ $(ls "$work"/stopped/*/timeseries.csv 2>/dev/null | wc -l) -ge 2 ] && break; sleep 0.1; done
