@@ -5,6 +5,7 @@
 #include "experiments/src/policy_names.hpp"
 #include "experiments/src/resource_limits.hpp"
 #include "experiments/src/run_folder.hpp"
+#include "experiments/src/run_setup.hpp"
 #include "experiments/src/runner.hpp"
 #include "experiments/src/sweep.hpp"
 #include "linear_solvers/petsc_session.hpp"
@@ -126,7 +127,8 @@ int sweep_command(const SweepArguments& args) {
   SweepPlan plan;
   try {
     parse_shard(args.shard, options.shard_index, options.shard_count);
-    plan = load_sweep(args.sweep, args.overrides, &std::cout);
+    plan = load_sweep(args.sweep, args.overrides, &std::cout,
+                      [](const RunConfig& config) { check_run_inputs(config, 0); });
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -21,8 +21,9 @@
 namespace mpslab {
 namespace {
 
-// A config is a few kilobytes; anything past 1 MiB is not one.
-constexpr std::size_t max_config_bytes = 1 << 20;
+// A config is a few kilobytes, a resolved.toml with every probe and snapshot time allowed well
+// under a megabyte: anything past 16 MiB is not a config.
+constexpr std::size_t max_config_bytes = 16 << 20;
 
 // Where each key came from, for error messages: "file:line" or "--set key".
 struct Origins {

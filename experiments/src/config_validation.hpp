@@ -13,12 +13,13 @@ using ConfigFailure = std::function<void(const std::string& key, const std::stri
 
 void validate_config(const RunConfig& config, const ConfigFailure& fail);
 
-// The floor of any time step or output interval, and the most steps (fixed dt), time-series rows,
-// and snapshots a run may ask for (time_validation.cpp).
+// The floor of any time step or output interval, and the most steps (fixed dt, or end / dt_max),
+// time-series rows, snapshots and probes a run may ask for (time_validation.cpp).
 constexpr double min_time_step = 1e-9; // s
 constexpr double max_steps = 1e8;
 constexpr double max_series_rows = 1e6;
 constexpr double max_snapshots = 1e4;
+constexpr double max_probes = 1e3;
 void validate_time_and_output(const RunConfig& config, const ConfigFailure& fail);
 
 // Why solver.petsc_options cannot solve the PPE of these policies (a symmetric-only KSP or PC on a

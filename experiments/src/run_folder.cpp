@@ -72,6 +72,10 @@ FolderLock::~FolderLock() {
 
 void check_new_run_folder(const std::string& folder, bool overwrite) {
   std::error_code ec;
+  if (fs::is_symlink(folder, ec) && !fs::exists(folder, ec))
+    throw InputError(fmt::format("{}: cannot create the run folder (a symbolic link to {}, which "
+                                 "does not exist): expected a new name, a folder, or a link to one",
+                                 folder, fs::read_symlink(folder, ec).string()));
   if (!fs::exists(folder, ec)) {
     // The nearest existing ancestor must be a folder, or the run folder cannot be made.
     fs::path up = fs::absolute(folder, ec).parent_path();

@@ -19,6 +19,9 @@
 // sweep.
 #pragma once
 
+#include "experiments/src/config.hpp"
+
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -45,9 +48,14 @@ struct SweepPlan {
 // Parses and validates the sweep file: unknown keys, empty lists, wrong types, a value twice on one
 // axis, a malformed [[exclude]] or one that matches nothing, and more than max_sweep_runs
 // combinations fail here (ConfigError), before anything runs; every combination is checked against
-// the base config. `log` hears the combination count before the combinations are checked.
+// the base config, two runs may not resolve to one config, and a --set may not override a key
+// swept over several values. `log` hears the combination count before the combinations are
+// checked. `check_run`, when given, is called once per distinct scenario (geometry, particles,
+// fluid, soil, dem) with a run's config, e.g. run_setup.hpp's check_run_inputs; what it throws
+// (ConfigError, InputError) becomes a ConfigError naming the run.
 SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& extra_overrides = {},
-                     std::ostream* log = nullptr);
+                     std::ostream* log = nullptr,
+                     const std::function<void(const RunConfig&)>& check_run = {});
 
 // The run in `folder` is finished and was run with `resolved` (so it can be reused).
 bool finished_run(const std::string& folder, const std::string& resolved);

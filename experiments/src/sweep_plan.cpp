@@ -6,7 +6,6 @@
 #include "experiments/src/config.hpp"
 #include "experiments/src/hashing.hpp"
 #include "experiments/src/run_folder.hpp"
-#include "experiments/src/run_setup.hpp"
 #include "experiments/src/sweep.hpp"
 
 #include <fmt/format.h>
@@ -61,7 +60,7 @@ std::string folder_safe(const std::string& text) {
 }
 
 // What the particles, the soil and the memory of a run depend on: runs that agree here share the
-// checks of check_run_inputs.
+// checks of check_run (run_setup.hpp's check_run_inputs).
 std::string scenario_key(const RunConfig& c) {
   RunConfig key;
   key.source_path = c.source_path;
@@ -97,7 +96,7 @@ void parse_shard(const std::string& text, int& k, int& n) {
 }
 
 SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& extra,
-                     std::ostream* log) {
+                     std::ostream* log, const std::function<void(const RunConfig&)>& check_run) {
   if (!fs::is_regular_file(path))
     throw ConfigError(fmt::format("{}: no such sweep file", path));
   toml::table root;
@@ -244,8 +243,8 @@ SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& ex
       const RunConfig config = load_config(plan.base, all);
       run.resolved = to_toml(config);
       // The particles, the soil and the memory are checked once per scenario, as a run would.
-      if (checked_scenarios.insert(scenario_key(config)).second)
-        check_run_inputs(config, 0);
+      if (check_run && checked_scenarios.insert(scenario_key(config)).second)
+        check_run(config);
     } catch (const ConfigError& e) {
       throw ConfigError(fmt::format("{}: run '{}': {}", path, run.name, e.what()));
     } catch (const InputError& e) {

@@ -1,6 +1,6 @@
 // Bounds on gravity, the time step and the outputs that keep a run physical and finite in steps,
-// rows and files (docs/architecture.md "Reliability design"): an output interval far below the
-// time step, or a fixed step of picoseconds, would never end or fill the disk.
+// rows, columns and files (docs/architecture.md "Reliability design"): an output interval far below
+// the time step, or a fixed step of picoseconds, would never end or fill the disk.
 #include "experiments/src/config_validation.hpp"
 
 #include <fmt/format.h>
@@ -41,6 +41,10 @@ void validate_time_and_output(const RunConfig& c, const ConfigFailure& fail) {
                      "snapshot_interval = 0 (none) or >= {:g} s, got {:g} s",
                      max_snapshots, t.end, std::max(min_time_step, t.end / max_snapshots),
                      o.snapshot_interval));
+  if (static_cast<double>(c.probes.size()) > max_probes)
+    fail("probes", fmt::format("expected at most {:g} probes (each is a column of every "
+                               "time-series row and a neighbour search), got {}",
+                               max_probes, c.probes.size()));
   if (static_cast<double>(o.snapshot_times.size()) > max_snapshots)
     fail("output.snapshot_times", fmt::format("expected at most {:g} snapshot times, got {}",
                                               max_snapshots, o.snapshot_times.size()));

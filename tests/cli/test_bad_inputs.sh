@@ -18,7 +18,8 @@ while IFS= read -r line || [ -n "$line" ]; do
   IFS='|' read -r file extra names pattern <<<"$line"
   file=$(trim "$file"); extra=$(trim "$extra"); names=$(trim "$names"); pattern=$(trim "$pattern")
   count=$((count + 1))
-  rm -rf "$work/scratch" && mkdir -p "$work/scratch" && : >"$work/scratch/plain_file"
+  rm -rf "$work/scratch" && mkdir -p "$work/scratch" && : >"$work/scratch/plain_file" &&
+    ln -s "$work/scratch/no_such_folder" "$work/scratch/dangling_link"
   out=$work/run-$count
   read -r -a args <<<"${extra//@WORK@/$work/scratch}"
   cmd=("$mpslab" run)
