@@ -2,6 +2,7 @@
 
 #include "experiments/src/hashing.hpp"
 #include "experiments/src/output_files.hpp"
+#include "experiments/src/run_folder.hpp"
 
 #include <fmt/format.h>
 
@@ -107,15 +108,15 @@ void SoilCoupling::load(StateReader& in, const std::string& folder) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(csv_path_, ec);
   if (ec)
-    throw std::invalid_argument(
+    throw InputError(
         fmt::format("{}: missing, expected the soil records of the interrupted run", csv_path_));
   if (size < csv_bytes_)
-    throw std::invalid_argument(fmt::format(
+    throw InputError(fmt::format(
         "{}: {} bytes, shorter than the {} bytes the checkpoint had written: expected the file "
         "as the interrupted run left it",
         csv_path_, size, csv_bytes_));
   if (file_prefix_hash(csv_path_, csv_bytes_) != csv_hash_)
-    throw std::invalid_argument(fmt::format(
+    throw InputError(fmt::format(
         "{}: its first {} bytes differ from those the checkpoint had written (the FNV-1a hashes "
         "differ): expected the file as the interrupted run left it",
         csv_path_, csv_bytes_));

@@ -16,6 +16,7 @@ resume_matches() { # name config overrides...
   "$mpslab" run "$config" --out "$work/$name" --set output.checkpoint_steps=15 "$@" >/dev/null 2>&1
   check '[ $? -eq 0 ] && [ -f "$work/$name/checkpoint.bin" ]' "$name: run with checkpoints completes"
   cp -r "$work/$name" "$work/$name.resumed"
+  rm "$work/$name.resumed/summary.json" # as an interruption after the last checkpoint leaves it
   "$mpslab" run --resume "$work/$name.resumed" >/dev/null 2>&1
   check '[ $? -eq 0 ]' "$name: resume from the last checkpoint completes"
   for f in timeseries.csv snapshot_0001.vtu soil.csv; do
@@ -27,6 +28,12 @@ resume_matches water "$src/experiments/dam_break/dam_break.toml" --set particles
   --set "output.snapshot_times=[0.0, 0.1]"
 resume_matches soil "$src/experiments/seed_comparison/non_uniform.toml" --set time.end=0.03 \
   --set soil.settle_time=0.01 --set "output.snapshot_times=[0.0, 0.03]" --set output.timeseries_interval=0.005
+# soil.csv as the checkpoint saw it: an edited row before its point is refused (exit 2, the file named).
+cp -r "$work/soil" "$work/soil.edited" && rm "$work/soil.edited/summary.json"
+python3 -c "import sys; p=sys.argv[1]; b=bytearray(open(p,'rb').read()); i=b.index(b'\n')+1; b[i]=ord('7') if b[i]!=ord('7') else ord('8'); open(p,'wb').write(b)" \
+  "$work/soil.edited/soil.csv"
+out=$("$mpslab" run --resume "$work/soil.edited" 2>&1); rc=$?
+check '[ $rc -eq 2 ] && grep -q "soil.csv: its first .* bytes differ" <<<"$out"' "soil: an edited soil.csv is refused on resume"
 
 # SIGTERM: a checkpoint, exit code 130, no summary; resuming finishes the run identically. The run (2 s of
 # flow, about 3 s on 2 idle cores) is signalled 0.5 s after its first snapshot, i.e. while it steps (the time

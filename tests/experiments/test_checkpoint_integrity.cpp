@@ -3,6 +3,8 @@
 // left of it, so a corrupt length is refused before anything is allocated.
 #include "experiments/src/checkpoint.hpp"
 #include "experiments/src/config.hpp"
+#include "experiments/src/hashing.hpp"
+#include "experiments/src/output_files.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -95,4 +97,18 @@ TEST_CASE("absurd lengths in a checkpoint payload are refused as corrupt", "[che
   three.put(1.0);
   StateReader short_vector(three.bytes());
   CHECK_THROWS_WITH(short_vector.get(v), Contains("checkpoint is corrupt"));
+}
+
+TEST_CASE("the hash of what a run wrote carries on across writes and matches the file's prefix",
+          "[checkpoint]") {
+  CHECK(fnv1a_64("timeseries.csv row 2\n", fnv1a_64("t,dt\n")) ==
+        fnv1a_64("t,dt\ntimeseries.csv row 2\n"));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "mpslab_integrity_prefix.csv").string();
+  spit(path, "t,dt\n0,0\n0.001,0.001\n");
+  CHECK(file_prefix_hash(path, 9) == fnv1a_64("t,dt\n0,0\n"));
+  CHECK(file_prefix_hash(path, 0) == fnv1a_64(""));
+  CHECK_THROWS_WITH(file_prefix_hash(path, 1000),
+                    Contains("mpslab_integrity_prefix.csv") && Contains("first 1000 bytes"));
+  std::remove(path.c_str());
 }
