@@ -15,6 +15,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 namespace mpslab {
 namespace fs = std::filesystem;
@@ -57,11 +58,17 @@ FolderLock::FolderLock(const std::string& folder) {
     throw InputError(
         fmt::format("{}: cannot open the run folder ({})", folder, std::strerror(errno)));
   if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
     close(fd_);
     fd_ = -1;
-    throw InputError(fmt::format("{}: another mpslab process is running in this folder: expected "
-                                 "it to finish first, or another --out",
-                                 folder));
+    if (error == EWOULDBLOCK)
+      throw InputError(fmt::format("{}: another mpslab process is running in this folder: "
+                                   "expected it to finish first, or another --out",
+                                   folder));
+    // A file system without locks (NFS mounted with nolock): the run goes on unguarded.
+    std::cerr << fmt::format("warning: {}: cannot lock the run folder ({}): nothing stops a second "
+                             "process from writing in it\n",
+                             folder, std::strerror(error));
   }
 }
 

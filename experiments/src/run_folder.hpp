@@ -23,7 +23,8 @@ public:
 
 // An exclusive lock on a run folder (flock on the folder itself) for as long as the object lives:
 // two processes never write one run folder at once. Throws InputError when the folder cannot be
-// opened or another process holds the lock. Run processes a sweep starts take it too.
+// opened or another process holds the lock (on a file system without locks it warns and goes on).
+// Run processes a sweep starts take it too.
 class FolderLock {
 public:
   explicit FolderLock(const std::string& folder);
