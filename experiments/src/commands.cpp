@@ -5,6 +5,7 @@
 #include "experiments/src/policy_names.hpp"
 #include "experiments/src/resource_limits.hpp"
 #include "experiments/src/run_folder.hpp"
+#include "experiments/src/run_setup.hpp"
 #include "experiments/src/runner.hpp"
 #include "experiments/src/sweep.hpp"
 #include "linear_solvers/petsc_session.hpp"
@@ -34,6 +35,14 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
       throw ConfigError("--overwrite starts a new run: expected it without --resume");
     if (args.resume.empty() && args.config.empty())
       throw ConfigError("expected a config file (or --resume DIR)");
+    if (!args.resume.empty()) {
+      std::error_code ec;
+      if (!std::filesystem::exists(args.resume, ec))
+        throw ConfigError(fmt::format("--resume {}: no such run folder", args.resume));
+      if (!std::filesystem::is_directory(args.resume, ec))
+        throw ConfigError(
+            fmt::format("--resume {}: expected a run folder, got a file", args.resume));
+    }
     options.resume = !args.resume.empty();
     options.overwrite = args.overwrite;
     if (!args.max_memory.empty())
@@ -86,8 +95,13 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
       return 130;
     }
     if (outcome.exit_code != 0) {
-      std::cerr << "error: run failed: " << outcome.message << "\n  see " << folder
-                << "/summary.json (\"status\": \"failed\")\n";
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(folder + "/summary.json", ec))
+        std::cerr << "error: run failed: " << outcome.message << "\n  see " << folder
+                  << "/summary.json (\"status\": \"failed\")\n";
+      else
+        std::cerr << "error: run failed: " << outcome.message << "\n  and no " << folder
+                  << "/summary.json could be written\n";
       return outcome.exit_code;
     }
     if (writer)
@@ -113,7 +127,8 @@ int sweep_command(const SweepArguments& args) {
   SweepPlan plan;
   try {
     parse_shard(args.shard, options.shard_index, options.shard_count);
-    plan = load_sweep(args.sweep, args.overrides, &std::cout);
+    plan = load_sweep(args.sweep, args.overrides, &std::cout,
+                      [](const RunConfig& config) { check_run_inputs(config, 0); });
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

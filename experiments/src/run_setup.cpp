@@ -1,11 +1,14 @@
 #include "experiments/src/run_setup.hpp"
 
 #include "experiments/src/checkpoint.hpp"
+#include "experiments/src/output_files.hpp"
 #include "experiments/src/particle_file.hpp"
 #include "experiments/src/resource_limits.hpp"
 #include "experiments/src/run_folder.hpp"
 #include "experiments/src/scenario.hpp"
 #include "experiments/src/step_settings.hpp"
+#include "linear_solvers/linear_solver.hpp"
+#include "linear_solvers/petsc_session.hpp"
 
 #include <fmt/format.h>
 
@@ -21,12 +24,16 @@ void load_checkpoint(const RunConfig& config, const std::string& folder, RunSetu
   StateReader in = read_checkpoint(path, config);
   try {
     in.get(s.series_bytes);
+    in.get(s.series_hash);
     loop_fields(in, s.loop, s.last);
     load_cloud(in, s.cloud);
     s.step->load(in);
     s.record->load(in);
     s.soil->load(in, folder);
     in.get(s.snapshot_entries);
+    in.get(s.snapshot_hashes);
+    if (s.snapshot_hashes.size() != s.snapshot_entries.size())
+      throw std::runtime_error("a hash for every snapshot expected");
     if (!in.done())
       throw std::runtime_error(fmt::format("{} bytes left over after the state", in.remaining()));
   } catch (const InputError&) {
@@ -41,6 +48,54 @@ void load_checkpoint(const RunConfig& config, const std::string& folder, RunSetu
     throw InputError(fmt::format("{}: {} bytes, shorter than the {} bytes the checkpoint had "
                                  "written: expected the file as the interrupted run left it",
                                  series, ec ? 0 : size, s.series_bytes));
+  // What the resumed run continues must be what the checkpoint saw: the time series up to its
+  // point, and every snapshot written before it.
+  if (file_prefix_hash(series, s.series_bytes) != s.series_hash)
+    throw InputError(fmt::format("{}: its first {} bytes differ from those the checkpoint had "
+                                 "written (the FNV-1a hashes differ): expected the file as the "
+                                 "interrupted run left it",
+                                 series, s.series_bytes));
+  for (std::size_t k = 0; k < s.snapshot_entries.size(); ++k) {
+    const std::string file = folder + "/" + s.snapshot_entries[k].second;
+    const auto bytes = std::filesystem::file_size(file, ec);
+    if (ec)
+      throw InputError(fmt::format("{}: missing, expected the snapshot the interrupted run wrote "
+                                   "at t = {:g} s",
+                                   file, s.snapshot_entries[k].first));
+    if (file_prefix_hash(file, bytes) != s.snapshot_hashes[k])
+      throw InputError(fmt::format("{}: differs from the snapshot the interrupted run wrote (the "
+                                   "FNV-1a hashes differ): expected the file as it was written",
+                                   file));
+  }
+}
+
+ParticleCloud<2> checked_cloud(const RunConfig& config, std::uint64_t max_memory) {
+  check_run_memory(estimated_particles(config), max_memory,
+                   config.source_path + ": [geometry] and particles.l0");
+  ParticleCloud<2> cloud = build_scenario(config);
+  check_run_memory(static_cast<double>(cloud.size()), max_memory,
+                   config.particles.file.empty() ? config.source_path : config.particles.file);
+  return cloud;
+}
+
+// PETSc reads solver.petsc_options only when it sets a solver up: a KSP or PC type it does not
+// know would stop the run at its first step. A solver set up on a 2 x 2 matrix finds them first.
+void check_petsc_options(const RunConfig& config, const LinearSolverSettings& settings) {
+  if (config.solver.name.rfind("petsc", 0) != 0 || !PetscSession::active())
+    return;
+  SparseMatrix trial(2, 2);
+  trial.insert(0, 0) = 2.0;
+  trial.insert(1, 1) = 2.0;
+  trial.makeCompressed();
+  try {
+    make_linear_solver(settings)->compute(trial, MatrixSymmetry::symmetric);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: key 'solver.petsc_options' ({}): PETSc cannot set a solver "
+                                 "up with them ({}): expected KSP and PC types and options that "
+                                 "PETSc knows, e.g. -ppe_ksp_type gmres -ppe_pc_type ilu",
+                                 config.source_path, fmt::join(config.solver.petsc_options, " "),
+                                 e.what()));
+  }
 }
 
 void prepare(const RunConfig& config, const std::string& folder, const RunOptions& options,
@@ -49,15 +104,12 @@ void prepare(const RunConfig& config, const std::string& folder, const RunOption
     s.from_checkpoint = check_resume_folder(folder) == ResumeFrom::checkpoint;
   else
     check_new_run_folder(folder, options.overwrite);
-  check_run_memory(estimated_particles(config), options.max_memory,
-                   config.source_path + ": [geometry] and particles.l0");
-  s.cloud = build_scenario(config);
-  check_run_memory(static_cast<double>(s.cloud.size()), options.max_memory,
-                   config.particles.file.empty() ? config.source_path : config.particles.file);
+  s.cloud = checked_cloud(config, options.max_memory);
   s.record = std::make_unique<RunRecord>(config, s.cloud);
   const double wall_thickness =
       wall_layer_count(config.geometry, config.policies.re_lap) * config.particles.l0;
   s.settings = mps_settings(config, wall_thickness);
+  check_petsc_options(config, s.settings.solver);
   s.soil = std::make_unique<SoilCoupling>(config, s.cloud); // validates the soil
   if (s.from_checkpoint) {
     s.step = std::make_unique<MpsStep>(s.settings, s.cloud);
@@ -68,13 +120,11 @@ void prepare(const RunConfig& config, const std::string& folder, const RunOption
   }
 }
 
-} // namespace
-
-RunSetup prepare_run(const RunConfig& config, const std::string& folder,
-                     const RunOptions& options) {
-  RunSetup s;
+// Runs `check`, turning whatever it throws into an InputError that names where the input came from.
+template <class Check>
+void as_input_error(const RunConfig& config, Check&& check) {
   try {
-    prepare(config, folder, options, s);
+    check();
   } catch (const InputError&) {
     throw;
   } catch (const std::bad_alloc&) {
@@ -93,7 +143,22 @@ RunSetup prepare_run(const RunConfig& config, const std::string& folder,
   } catch (const std::exception& e) { // a particle file, a front reference, ...
     throw InputError(e.what());
   }
+}
+
+} // namespace
+
+RunSetup prepare_run(const RunConfig& config, const std::string& folder,
+                     const RunOptions& options) {
+  RunSetup s;
+  as_input_error(config, [&] { prepare(config, folder, options, s); });
   return s;
+}
+
+void check_run_inputs(const RunConfig& config, std::uint64_t max_memory) {
+  as_input_error(config, [&] {
+    ParticleCloud<2> cloud = checked_cloud(config, max_memory);
+    const SoilCoupling soil(config, cloud); // validates the soil
+  });
 }
 
 } // namespace mpslab

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 namespace mpslab {
 namespace {
@@ -45,6 +46,20 @@ RunOutcome run_simulation(const RunConfig& config, const std::string& folder,
   RunSetup setup = prepare_run(config, folder, options); // InputError: nothing written
   if (stop_requested())
     return {130, folder, "interrupted before the run started: nothing was written"};
+  // The folder is locked, then checked again: another process may have run in it since.
+  if (!options.resume) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec); // its errors: prepare_new_run_folder's
+  }
+  std::unique_ptr<FolderLock> lock;
+  if (std::filesystem::is_directory(folder)) {
+    lock = std::make_unique<FolderLock>(folder);
+    if (!options.resume)
+      check_new_run_folder(folder, options.overwrite);
+    else if ((check_resume_folder(folder) == ResumeFrom::checkpoint) != setup.from_checkpoint)
+      throw InputError(
+          fmt::format("--resume {}: the folder changed while the run was set up", folder));
+  }
   try {
     if (setup.from_checkpoint) {
       std::error_code ec;
@@ -98,8 +113,9 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
                               at, config.time.end));
   const std::vector<std::string> columns = series_columns(config);
   TimeSeriesWriter series =
-      s.from_checkpoint ? TimeSeriesWriter(folder + "/timeseries.csv", columns, s.series_bytes)
-                        : TimeSeriesWriter(folder + "/timeseries.csv", columns);
+      s.from_checkpoint
+          ? TimeSeriesWriter(folder + "/timeseries.csv", columns, s.series_bytes, s.series_hash)
+          : TimeSeriesWriter(folder + "/timeseries.csv", columns);
   SnapshotWriter snapshots(folder, "snapshot");
   const std::vector<double> snapshot_at = snapshot_times(config.output, config.time.end);
   const double interval = config.output.timeseries_interval;
@@ -146,16 +162,18 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   auto save_checkpoint = [&] {
     StateWriter out;
     out.put(series.bytes_written());
+    out.put(series.hash());
     loop_fields(out, loop, last);
     save_cloud(out, cloud);
     step.save(out);
     record.save(out);
     soil.save(out);
     out.put(snapshots.entries());
+    out.put(snapshots.hashes());
     write_checkpoint(folder + "/checkpoint.bin", config, out);
   };
   if (s.from_checkpoint) {
-    snapshots.restore(s.snapshot_entries);
+    snapshots.restore(s.snapshot_entries, s.snapshot_hashes);
   } else {
     loop.initial_area = alpha_shape_area(fluid_positions(cloud), config.policies.alpha_radius * l0);
     write_row(0.0, 0.0);
