@@ -41,11 +41,7 @@ void dimensionless(const std::vector<std::vector<double>>& rows, std::size_t col
 } // namespace
 
 double residual_height(const ParticleCloud<2>& cloud, double l0) {
-  double top = -INFINITY;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.kind[i] == ParticleKind::fluid && cloud.position[i].x() < 2.0 * l0)
-      top = std::max(top, cloud.position[i].y());
-  return std::isfinite(top) ? top + 0.5 * l0 : NAN;
+  return fluid_extent_near_wall(cloud, 1, 0, l0);
 }
 
 double least_squares_slope(std::span<const double> x, std::span<const double> y, double lo,

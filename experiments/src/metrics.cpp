@@ -7,12 +7,16 @@
 
 namespace mpslab {
 
-double front_position(const ParticleCloud<2>& cloud, double l0) {
-  double front = -INFINITY;
+double fluid_extent_near_wall(const ParticleCloud<2>& cloud, int along, int across, double l0) {
+  double extent = -INFINITY;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.kind[i] == ParticleKind::fluid && cloud.position[i].y() < 2.0 * l0)
-      front = std::max(front, cloud.position[i].x());
-  return std::isfinite(front) ? front + 0.5 * l0 : NAN;
+    if (cloud.kind[i] == ParticleKind::fluid && cloud.position[i][across] < 2.0 * l0)
+      extent = std::max(extent, cloud.position[i][along]);
+  return std::isfinite(extent) ? extent + 0.5 * l0 : NAN;
+}
+
+double front_position(const ParticleCloud<2>& cloud, double l0) {
+  return fluid_extent_near_wall(cloud, 0, 1, l0);
 }
 
 double isolated_fluid_fraction(const ParticleCloud<2>& cloud, double radius) {

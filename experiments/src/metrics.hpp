@@ -14,6 +14,11 @@ namespace mpslab {
 // of the floor, plus l0/2, from the left wall's inner face (x = 0). NaN without such particles.
 double front_position(const ParticleCloud<2>& cloud, double l0);
 
+// The farthest fluid centre along axis `along` among fluid particles within 2 l0 of the wall at
+// coordinate 0 of axis `across`, plus l0/2. NaN without such particles. front_position is
+// (along x, across y); the residual column height at the left wall is (along y, across x).
+double fluid_extent_near_wall(const ParticleCloud<2>& cloud, int along, int across, double l0);
+
 // The spray measure: the fraction of fluid particles with no other fluid particle within `radius`
 // (centre to centre; the step uses re_n l0). Real splash gives a few isolated drops; a noisy
 // pressure field throws particles over the whole tank. 0 without fluid.
