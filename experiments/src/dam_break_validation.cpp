@@ -1,5 +1,6 @@
 #include "experiments/src/dam_break_validation.hpp"
 
+#include "experiments/src/json_text.hpp"
 #include "experiments/src/metrics.hpp"
 #include "experiments/src/reference_curve.hpp"
 #include "experiments/src/run_record.hpp"
@@ -10,10 +11,6 @@
 
 namespace mpslab {
 namespace {
-
-nlohmann::json number(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-}
 
 // The front-speed window (in T) and the unshifted front-error window.
 constexpr double speed_lo = 1.8, speed_hi = 3.3;
@@ -72,17 +69,17 @@ void martin_moyce_validation(const RunConfig& config, const std::vector<std::vec
       std::vector<double> T, Z;
       dimensionless(rows, series::front_x, std::sqrt(2.0 * g / a), a, T, Z);
       const FrontComparison c = compare_front(T, Z, ref.x, ref.y, front_lo, front_hi, max_shift);
-      v["martin_moyce_rms_rel_error"] = number(c.rms_rel_error);
-      v["martin_moyce_best_shift"] = number(c.best_shift);
-      v["martin_moyce_shifted_rms_rel_error"] = number(c.shifted_rms_rel_error);
+      v["martin_moyce_rms_rel_error"] = json_number(c.rms_rel_error);
+      v["martin_moyce_best_shift"] = json_number(c.best_shift);
+      v["martin_moyce_shifted_rms_rel_error"] = json_number(c.shifted_rms_rel_error);
       v["martin_moyce_points"] = c.points;
       // The speed only from a run that covers the whole window.
       const bool covered = !T.empty() && T.front() <= speed_lo && T.back() >= speed_hi;
       const double speed = covered ? least_squares_slope(T, Z, speed_lo, speed_hi) : NAN;
       const double reference = least_squares_slope(ref.x, ref.y, speed_lo, speed_hi);
-      v["martin_moyce_front_speed"] = number(speed);
-      v["martin_moyce_front_speed_reference"] = number(reference);
-      v["martin_moyce_front_speed_rel_error"] = number((speed - reference) / reference);
+      v["martin_moyce_front_speed"] = json_number(speed);
+      v["martin_moyce_front_speed_reference"] = json_number(reference);
+      v["martin_moyce_front_speed_rel_error"] = json_number((speed - reference) / reference);
     } catch (const ReferenceFileError& e) {
       v["martin_moyce_error"] = e.what();
     }
@@ -96,7 +93,7 @@ void martin_moyce_validation(const RunConfig& config, const std::vector<std::vec
       // No shift, on the reference points the run reaches.
       const double hi = tau.empty() ? -INFINITY : std::min(ref.x.back(), tau.back());
       const FrontComparison c = compare_front(tau, H, ref.x, ref.y, ref.x.front(), hi, 0.0);
-      v["martin_moyce_residual_rms_rel_error"] = number(c.rms_rel_error);
+      v["martin_moyce_residual_rms_rel_error"] = json_number(c.rms_rel_error);
       v["martin_moyce_residual_points"] = c.points;
     } catch (const ReferenceFileError& e) {
       v["martin_moyce_residual_error"] = e.what();

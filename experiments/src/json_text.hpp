@@ -5,9 +5,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <string>
 
 namespace mpslab {
+
+// A number for a summary: JSON has no NaN or infinity, so a value that is not finite is null.
+inline nlohmann::json json_number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
 
 inline std::string valid_utf8(const std::string& s) {
   std::string out;

@@ -17,13 +17,6 @@
 #include <set>
 
 namespace mpslab {
-namespace {
-
-nlohmann::json number(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-}
-
-} // namespace
 
 RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) : config_(config) {
   std::set<int> groups;
@@ -99,7 +92,7 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
   summary_["simulated_time"] = t.simulated_time;
   summary_["escaped"] = t.escaped;
   summary_["wall_time_s"] = t.wall_time_s;
-  summary_["dt"] = {{"min", number(steps_ ? dt_min_ : NAN)}, {"max", number(dt_max_)}};
+  summary_["dt"] = {{"min", json_number(steps_ ? dt_min_ : NAN)}, {"max", json_number(dt_max_)}};
   const PhaseTimes& ph = step.times();
   summary_["timing"] = {
       {"neighbours", ph.neighbours},
@@ -112,13 +105,13 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
       {"output", t.output_s},
       {"step_loop", t.step_loop_s},
       {"us_per_particle_step",
-       number(t.particle_steps > 0 ? 1e6 * t.step_loop_s / t.particle_steps : NAN)},
+       json_number(t.particle_steps > 0 ? 1e6 * t.step_loop_s / t.particle_steps : NAN)},
       {"threads", omp_get_max_threads()}};
   auto& ppe = summary_["ppe"];
-  ppe["iterations_mean"] = number(steps_ ? static_cast<double>(iterations_) / steps_ : NAN);
+  ppe["iterations_mean"] = json_number(steps_ ? static_cast<double>(iterations_) / steps_ : NAN);
   ppe["iterations_max"] = max_iterations_;
   ppe["residual_max"] = max_residual_;
-  ppe["unknowns_mean"] = number(steps_ ? unknowns_ / steps_ : NAN);
+  ppe["unknowns_mean"] = json_number(steps_ ? unknowns_ / steps_ : NAN);
   ppe["not_converged_steps"] = not_converged_;
   ppe["neighbour_rebuilds"] = rebuilds_;
   ppe["describe"] = step.solver_description();
@@ -126,9 +119,9 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
   // per particle of the final cloud.
   const double pairs = steps_ ? pairs_ / steps_ : NAN;
   summary_["neighbours"] = {
-      {"pairs_mean", number(pairs)},
+      {"pairs_mean", json_number(pairs)},
       {"pairs_per_particle",
-       number(cloud.size() ? pairs / static_cast<double>(cloud.size()) : NAN)}};
+       json_number(cloud.size() ? pairs / static_cast<double>(cloud.size()) : NAN)}};
   validation(cloud, step, t);
   soil_metrics(soil);
 }
@@ -148,23 +141,23 @@ void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step,
       drift += n[i] / step.reference().n0[i] - 1.0;
       ++interior;
     }
-  v["volume_drift"] = number(interior ? drift / interior : NAN);
+  v["volume_drift"] = json_number(interior ? drift / interior : NAN);
   std::vector<Vec<2>> fluid;
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (cloud.kind[i] == ParticleKind::fluid)
       fluid.push_back(cloud.position[i]);
   const double area = alpha_shape_area(fluid, config_.policies.alpha_radius * l0);
   v["area_drift"] =
-      number(totals.initial_fluid_area > 0 ? area / totals.initial_fluid_area - 1.0 : NAN);
+      json_number(totals.initial_fluid_area > 0 ? area / totals.initial_fluid_area - 1.0 : NAN);
   // Spray: the fraction of fluid particles with no fluid neighbour within re_n l0, over the rows.
   double spray_max = 0.0, spray_sum = 0.0;
   for (const auto& row : rows_) {
     spray_max = std::max(spray_max, row[series::isolated_fluid_fraction]);
     spray_sum += row[series::isolated_fluid_fraction];
   }
-  v["isolated_fluid_fraction_max"] = number(rows_.empty() ? NAN : spray_max);
+  v["isolated_fluid_fraction_max"] = json_number(rows_.empty() ? NAN : spray_max);
   v["isolated_fluid_fraction_mean"] =
-      number(rows_.empty() ? NAN : spray_sum / static_cast<double>(rows_.size()));
+      json_number(rows_.empty() ? NAN : spray_sum / static_cast<double>(rows_.size()));
 
   martin_moyce_validation(config_, rows_, v);
   // Hydrostatic tank: the first probe, time-averaged over the last window, against rho g (H_eff -
@@ -206,11 +199,11 @@ void RunRecord::soil_metrics(const SoilCoupling& soil) {
   }
   const SettlingFigures s = settling_figures(t, e, 0.1);
   auto& j = summary_["soil"];
-  j["peak_kinetic_energy"] = number(s.peak);
-  j["settle_time_s"] = number(s.settle_time_1pct);
-  j["settle_time_5pct_s"] = number(s.settle_time_5pct);
+  j["peak_kinetic_energy"] = json_number(s.peak);
+  j["settle_time_s"] = json_number(s.settle_time_1pct);
+  j["settle_time_5pct_s"] = json_number(s.settle_time_5pct);
   j["settled"] = s.settled;
-  j["centroid_travel_m"] = number(soil.centroid_travel());
+  j["centroid_travel_m"] = json_number(soil.centroid_travel());
   j["max_overlap_m"] = soil.integrator()->max_overlap();
   j["max_overlap_fraction"] = soil.integrator()->max_relative_overlap();
   j["fixed"] = soil.integrator()->fixed();
@@ -220,11 +213,11 @@ void RunRecord::soil_metrics(const SoilCoupling& soil) {
   const double force = soil.late_vertical_water_force();
   const double buoyancy = config_.fluid.density * config_.gravity * soil.displaced_volume();
   auto& v = summary_["validation"];
-  v["soil_vertical_force_mean_n_per_m"] = number(force);
+  v["soil_vertical_force_mean_n_per_m"] = json_number(force);
   v["soil_buoyancy_n_per_m"] = buoyancy;
-  v["soil_vertical_force_ratio"] = number(buoyancy > 0 ? force / buoyancy : NAN);
+  v["soil_vertical_force_ratio"] = json_number(buoyancy > 0 ? force / buoyancy : NAN);
   v["soil_vertical_force_ratio_stderr"] =
-      number(buoyancy > 0 ? soil.late_vertical_water_force_stderr() / buoyancy : NAN);
+      json_number(buoyancy > 0 ? soil.late_vertical_water_force_stderr() / buoyancy : NAN);
   j["dt_dem_s"] = soil.integrator()->dt_dem();
   j["contact_duration_s"] = soil.integrator()->contact_duration();
   j["dem_substeps"] = soil.integrator()->substeps();
