@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 namespace mpslab {
 namespace {
@@ -15,13 +14,6 @@ namespace {
 // The front-speed window (in T) and the unshifted front-error window.
 constexpr double speed_lo = 1.8, speed_hi = 3.3;
 constexpr double front_lo = 0.84, front_hi = 3.33, max_shift = 0.3;
-
-std::string resolved(const RunConfig& config, const std::string& file) {
-  std::filesystem::path ref = file;
-  if (ref.is_relative())
-    ref = std::filesystem::path(config.source_path).parent_path() / ref;
-  return ref.string();
-}
 
 // One column of the rows in dimensionless form: (t * time_scale, row[column] / length_scale),
 // finite values only.
@@ -61,11 +53,11 @@ void martin_moyce_validation(const RunConfig& config, const std::vector<std::vec
   const double a = config.geometry.column_width, g = config.gravity;
   if (!(a > 0) || !(g > 0))
     return;
-  // The references were checked when the config was read; a file changed since is reported here.
+  // The references were checked, and their paths made absolute, when the config was read; a file
+  // changed since is reported here.
   if (!config.output.front_reference.empty())
     try {
-      const ReferenceCurve ref =
-          read_reference_curve(resolved(config, config.output.front_reference));
+      const ReferenceCurve ref = read_reference_curve(config.output.front_reference);
       std::vector<double> T, Z;
       dimensionless(rows, series::front_x, std::sqrt(2.0 * g / a), a, T, Z);
       const FrontComparison c = compare_front(T, Z, ref.x, ref.y, front_lo, front_hi, max_shift);
@@ -85,8 +77,7 @@ void martin_moyce_validation(const RunConfig& config, const std::vector<std::vec
     }
   if (!config.output.residual_reference.empty() && config.geometry.column_height > 0)
     try {
-      const ReferenceCurve ref =
-          read_reference_curve(resolved(config, config.output.residual_reference));
+      const ReferenceCurve ref = read_reference_curve(config.output.residual_reference);
       std::vector<double> tau, H;
       dimensionless(rows, series::residual_height, std::sqrt(g / a), config.geometry.column_height,
                     tau, H);
