@@ -191,7 +191,7 @@ void MpsStep::detect_surface(const ParticleCloud<2>& cloud) {
   std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
              settings_.operators.free_surface);
   if (head_form_) // pore water is never free surface (soil_pressure.hpp)
-    clear_pore_water_surface(cloud, list_, surface_, wet_, cleared_);
+    clear_pore_water_surface(cloud, list_, surface_, wet_);
 }
 
 void MpsStep::shifting_phase(ParticleCloud<2>& cloud, StepReport& report) {

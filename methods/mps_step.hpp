@@ -152,7 +152,6 @@ private:
   PpeSystem system_;
   std::vector<double> n_, n_start_, div_, lap_coefficient_, ppe_density_;
   std::vector<char> surface_, own_reference_, face_, wet_; // face_: solid_face soil
-  std::vector<char> cleared_; // pore_head: pore-water rows whose surface flag was cleared
   std::vector<Vec<2>> u_start_, r_start_, lap_u_, grad_p_, a_hydro_, a_explicit_;
   PhaseTimes times_;
 };

@@ -28,7 +28,7 @@ void MpsStep::remove_particles(const std::vector<char>& removed) {
 void MpsStep::release_work_memory() {
   auto release = [](auto&... v) { ((std::remove_reference_t<decltype(v)>().swap(v)), ...); };
   release(list_.offset, list_.pairs, list_origin_, div_, lap_coefficient_, n_start_, u_start_,
-          r_start_, lap_u_, grad_p_, a_explicit_, own_reference_, ppe_density_, wet_, cleared_);
+          r_start_, lap_u_, grad_p_, a_explicit_, own_reference_, ppe_density_, wet_);
   list_.position = {};
   system_ = PpeSystem{};
 }

@@ -29,10 +29,11 @@ inline bool soil_in_range(const ParticleCloud<2>& cloud, const NeighbourRange<2>
   return false;
 }
 
-// Whether particle i has a fluid particle within its Laplacian radius.
-inline bool fluid_in_range(const ParticleCloud<2>& cloud, const NeighbourRange<2>& pairs) {
+// Whether particle i has a neighbour j within its Laplacian radius for which chosen(j) holds.
+template <class Chosen>
+bool laplacian_neighbour(const NeighbourRange<2>& pairs, const Chosen& chosen) {
   for (const auto& pair : pairs)
-    if (pair.w_lap > 0.0 && cloud.kind[pair.j] == ParticleKind::fluid)
+    if (pair.w_lap > 0.0 && chosen(static_cast<std::size_t>(pair.j)))
       return true;
   return false;
 }
@@ -50,17 +51,14 @@ inline void mark_wet_soil(const ParticleCloud<2>& cloud, const NeighbourList<2>&
   wet.assign(n, 0);
   std::vector<char> candidate(n, 0);
   std::vector<std::size_t> front;
-  auto touches_interior_water = [&](std::size_t i) {
-    for (const auto& pair : list.of(i))
-      if (pair.w_lap > 0.0 && cloud.kind[pair.j] == ParticleKind::fluid && !surface[pair.j])
-        return true;
-    return false;
+  auto interior_water = [&](std::size_t j) {
+    return cloud.kind[j] == ParticleKind::fluid && !surface[j];
   };
   for (std::size_t i = 0; i < n; ++i) {
     const ParticleKind kind = cloud.kind[i];
     candidate[i] = kind == ParticleKind::soil ||
                    (kind == ParticleKind::wall && soil_in_range(cloud, list.of(i)));
-    if (candidate[i] && touches_interior_water(i)) {
+    if (candidate[i] && laplacian_neighbour(list.of(i), interior_water)) {
       wet[i] = 1;
       front.push_back(i);
     }
@@ -77,14 +75,6 @@ inline void mark_wet_soil(const ParticleCloud<2>& cloud, const NeighbourList<2>&
       }
     }
   }
-}
-
-// Whether particle i has a wet soil or wall row (mark_wet_soil) within its Laplacian radius.
-inline bool wet_in_range(const NeighbourRange<2>& pairs, std::span<const char> wet) {
-  for (const auto& pair : pairs)
-    if (pair.w_lap > 0.0 && wet[pair.j])
-      return true;
-  return false;
 }
 
 // Gives cleared rows their surface flag back where clearing them left a set of unknowns with no
@@ -131,17 +121,19 @@ inline void restore_unanchored_surface(const ParticleCloud<2>& cloud, const Neig
 
 // The pore_head surface rule: marks the wet rows (mark_wet_soil), clears the surface flag of every
 // pore-water row (a wet row, or a fluid particle with soil in range and a wet row within its
-// Laplacian radius), marking it in `cleared`, and gives back the flags of a cleared set that no
-// free-surface row anchors (restore_unanchored_surface).
+// Laplacian radius), and gives back the flags of a cleared set that no free-surface row anchors
+// (restore_unanchored_surface).
 inline void clear_pore_water_surface(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
-                                     std::vector<char>& surface, std::vector<char>& wet,
-                                     std::vector<char>& cleared) {
+                                     std::vector<char>& surface, std::vector<char>& wet) {
   mark_wet_soil(cloud, list, surface, wet);
-  cleared.assign(cloud.size(), 0);
+  std::vector<char> cleared(cloud.size(), 0);
   for_each_particle(cloud.size(), [&](std::size_t i) {
+    if (!surface[i])
+      return;
     const bool pore_water = cloud.kind[i] == ParticleKind::fluid &&
-                            soil_in_range(cloud, list.of(i)) && wet_in_range(list.of(i), wet);
-    if (surface[i] && (wet[i] || pore_water)) {
+                            soil_in_range(cloud, list.of(i)) &&
+                            laplacian_neighbour(list.of(i), [&](std::size_t j) { return wet[j]; });
+    if (wet[i] || pore_water) {
       surface[i] = 0;
       cleared[i] = 1;
     }
