@@ -179,4 +179,22 @@ bool write_failure_summary(const std::string& folder, const std::string& config_
   }
 }
 
+void check_written_prefix(const std::string& path, std::uintmax_t bytes, std::uint64_t hash,
+                          const std::string& contents) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("{}: missing, expected {} of the interrupted run", path, contents));
+  if (size < bytes)
+    throw InputError(fmt::format("{}: {} bytes, shorter than the {} bytes the checkpoint had "
+                                 "written: expected the file as the interrupted run left it",
+                                 path, size, bytes));
+  if (file_prefix_hash(path, bytes) != hash)
+    throw InputError(fmt::format("{}: its first {} bytes differ from those the checkpoint had "
+                                 "written (the FNV-1a hashes differ): expected the file as the "
+                                 "interrupted run left it",
+                                 path, bytes));
+}
+
 } // namespace mpslab

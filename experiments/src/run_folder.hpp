@@ -9,6 +9,7 @@
 //   - A failure after the folder was chosen always leaves a summary.json with "status": "failed".
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +58,12 @@ void prepare_new_run_folder(const std::string& folder);
 // checkpoint without its time series). Touches nothing.
 enum class ResumeFrom { checkpoint, start };
 ResumeFrom check_resume_folder(const std::string& folder);
+
+// Throws InputError unless the file at `path`, which the checkpoint saw at `bytes` bytes with the
+// FNV-1a hash `hash` of them, still starts with those bytes: it may have grown, not shrunk or
+// changed. `contents` says what the file holds, for the message when it is missing.
+void check_written_prefix(const std::string& path, std::uintmax_t bytes, std::uint64_t hash,
+                          const std::string& contents);
 
 // A summary.json with "status": "failed", the reason and the config name, for a failure before the
 // run record exists. Never throws: returns false when even this cannot be written.

@@ -41,20 +41,11 @@ void load_checkpoint(const RunConfig& config, const std::string& folder, RunSetu
   } catch (const std::exception& e) {
     throw InputError(fmt::format("{}: the checkpoint does not fit this run: {}", path, e.what()));
   }
-  const std::string series = folder + "/timeseries.csv";
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(series, ec);
-  if (ec || size < s.series_bytes)
-    throw InputError(fmt::format("{}: {} bytes, shorter than the {} bytes the checkpoint had "
-                                 "written: expected the file as the interrupted run left it",
-                                 series, ec ? 0 : size, s.series_bytes));
   // What the resumed run continues must be what the checkpoint saw: the time series up to its
   // point, and every snapshot written before it.
-  if (file_prefix_hash(series, s.series_bytes) != s.series_hash)
-    throw InputError(fmt::format("{}: its first {} bytes differ from those the checkpoint had "
-                                 "written (the FNV-1a hashes differ): expected the file as the "
-                                 "interrupted run left it",
-                                 series, s.series_bytes));
+  check_written_prefix(folder + "/timeseries.csv", s.series_bytes, s.series_hash,
+                       "the time series");
+  std::error_code ec;
   for (std::size_t k = 0; k < s.snapshot_entries.size(); ++k) {
     const std::string file = folder + "/" + s.snapshot_entries[k].second;
     const auto bytes = std::filesystem::file_size(file, ec);

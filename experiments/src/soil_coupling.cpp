@@ -105,21 +105,7 @@ void SoilCoupling::load(StateReader& in, const std::string& folder) {
   in.get(csv_bytes_);
   in.get(csv_hash_);
   csv_path_ = folder + "/soil.csv";
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(csv_path_, ec);
-  if (ec)
-    throw InputError(
-        fmt::format("{}: missing, expected the soil records of the interrupted run", csv_path_));
-  if (size < csv_bytes_)
-    throw InputError(fmt::format(
-        "{}: {} bytes, shorter than the {} bytes the checkpoint had written: expected the file "
-        "as the interrupted run left it",
-        csv_path_, size, csv_bytes_));
-  if (file_prefix_hash(csv_path_, csv_bytes_) != csv_hash_)
-    throw InputError(fmt::format(
-        "{}: its first {} bytes differ from those the checkpoint had written (the FNV-1a hashes "
-        "differ): expected the file as the interrupted run left it",
-        csv_path_, csv_bytes_));
+  check_written_prefix(csv_path_, csv_bytes_, csv_hash_, "the soil records");
 }
 
 void SoilCoupling::reopen() {
