@@ -55,6 +55,7 @@ struct SoilConfig {
   int seed = 1;
   double settle_time = 0.3; // dry DEM-only settling before the water is released
   double base_y = 0.0;      // height of the pile's lowest point above the floor (0 = resting on it)
+  double gap = 0.0;         // clear space between neighbouring grains, in diameters (a porous bed)
   bool fixed = false;       // bodies held in place: the water feels them, they feel the water's
                             // force (recorded) but do not move
 };

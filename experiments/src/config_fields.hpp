@@ -75,6 +75,7 @@ void visit_fields(SoilConfig& s, Visitor&& v) {
   v("seed", s.seed, non_negative(1e9));
   v("settle_time", s.settle_time, non_negative(100.0));
   v("base_y", s.base_y, non_negative(1e4));
+  v("gap", s.gap, non_negative(10.0));
   v("fixed", s.fixed, any());
 }
 

@@ -50,15 +50,19 @@ void validate_config(const RunConfig& c, const ConfigFailure& fail) {
   if (s.model != "none") {
     if (s.rows.empty())
       fail("soil.rows", "expected at least one row of grains");
+    // A free pile must not overhang; a held bed may alternate its rows (n, n - 1, n, ...).
     for (std::size_t r = 1; r < s.rows.size(); ++r)
-      if (s.rows[r] > s.rows[r - 1])
-        fail("soil.rows", "expected rows that do not grow upwards (a pile, bottom row first)");
-    const double width = s.rows.front() * s.diameter;
+      if (s.rows[r] > s.rows[r - 1] && !s.fixed)
+        fail("soil.rows", "expected rows that do not grow upwards (a pile, bottom row first; "
+                          "only a held bed, soil.fixed = true, may widen upwards)");
+    const double pitch = s.diameter * (1 + s.gap);
+    const int widest = *std::max_element(s.rows.begin(), s.rows.end());
+    const double width = (widest - 1) * pitch + s.diameter;
     if (s.centre_x - width / 2 < 0 || s.centre_x + width / 2 > g.tank_width)
       fail("soil.centre_x",
            fmt::format("expected the pile ({} m wide) inside the tank (0 to {} m), centred at {} m",
                        width, g.tank_width, s.centre_x));
-    const double height = s.diameter * (1 + (s.rows.size() - 1) * std::sqrt(3.0) / 2);
+    const double height = s.diameter + (s.rows.size() - 1) * pitch * std::sqrt(3.0) / 2;
     if (height > g.tank_height)
       fail("soil.rows", "expected a pile lower than the tank");
     if (s.base_y + height > g.tank_height)

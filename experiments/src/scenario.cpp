@@ -14,14 +14,15 @@ std::vector<Vec<2>> soil_pile_centres(const SoilConfig& soil) {
   const double D = soil.diameter;
   const double p = soil.perturbation;
   const double spacing = D * (1.0 + 2.0 * p + 1e-4); // room for the perturbation, never an overlap
+  const double pitch = spacing + soil.gap * D;       // centre to centre in a row and across rows
   std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
   gsl_rng_set(rng.get(), static_cast<unsigned long>(soil.seed));
   std::vector<Vec<2>> centres;
   for (std::size_t r = 0; r < soil.rows.size(); ++r) {
     const int n = soil.rows[r];
-    const double y = soil.base_y + spacing / 2 + r * spacing * std::sqrt(3.0) / 2;
+    const double y = soil.base_y + spacing / 2 + r * pitch * std::sqrt(3.0) / 2;
     for (int k = 0; k < n; ++k) {
-      Vec<2> c(soil.centre_x + (k - (n - 1) / 2.0) * spacing, y);
+      Vec<2> c(soil.centre_x + (k - (n - 1) / 2.0) * pitch, y);
       if (p > 0) {
         const double radius = p * D * std::sqrt(gsl_rng_uniform(rng.get()));
         const double angle = 2 * M_PI * gsl_rng_uniform(rng.get());

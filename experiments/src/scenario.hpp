@@ -63,9 +63,10 @@ extern template void add_water_column<3>(ParticleCloud<3>&, const Vec<3>&, doubl
 extern template void remove_fluid_overlapping_soil<2>(ParticleCloud<2>&);
 extern template void remove_fluid_overlapping_soil<3>(ParticleCloud<3>&);
 
-// Grain centres of a pile with the given rows (bottom first), centred at centre_x, resting on y =
-// 0; each grain displaced by up to perturbation * diameter (seeded), spaced so that no two grains
-// overlap.
+// Grain centres of a pile with the given rows (bottom first), centred at centre_x, its lowest
+// point base_y above the floor; neighbours in a row and in adjacent rows (triangular lattice) are
+// gap * diameter apart; each grain displaced by up to perturbation * diameter (seeded), spaced so
+// that no two grains overlap.
 std::vector<Vec<2>> soil_pile_centres(const SoilConfig& soil);
 
 // The 19 members (1 + 6 + 12, hexagonal, flat side down) of a group spanning `span` corner to

@@ -90,6 +90,24 @@ TEST_CASE("the seed's pile: 30 grains or 30 groups of 19, no overlaps", "[scenar
       CHECK(groups.position[i].y() - 0.0025 >= -1e-12);
 }
 
+TEST_CASE("a porous bed: neighbours soil.gap diameters apart, alternating rows staggered",
+          "[scenario]") {
+  SoilConfig bed;
+  bed.rows = {4, 3, 4};
+  bed.gap = 0.4;
+  bed.centre_x = 0.3;
+  const auto c = soil_pile_centres(bed);
+  REQUIRE(c.size() == 11);
+  const double pitch = bed.diameter * (1.4 + 1e-4);
+  CHECK(c[1].x() - c[0].x() == Approx(pitch));     // along a row
+  CHECK((c[4] - c[0]).norm() == Approx(pitch));    // to the row above: a triangular lattice
+  CHECK(c[4].x() == Approx(c[0].x() + pitch / 2)); // staggered by half a pitch
+  CHECK(c[0].y() == Approx(bed.diameter / 2).epsilon(1e-3)); // resting on the floor
+  for (std::size_t i = 0; i < c.size(); ++i)
+    for (std::size_t j = i + 1; j < c.size(); ++j)
+      CHECK((c[i] - c[j]).norm() >= pitch * (1 - 1e-9));
+}
+
 TEST_CASE("a 19-member group spans 2.5 cm corner to corner, flat side down", "[scenario]") {
   const auto q = hexagonal_group_offsets(0.005);
   REQUIRE(q.size() == 19);
