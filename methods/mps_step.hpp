@@ -20,7 +20,7 @@
 #include "linear_solvers/linear_solver.hpp"
 #include "methods/ppe_system.hpp"
 #include "methods/state_archive.hpp"
-#include "methods/step_policies.hpp"
+#include "methods/step_policy_concepts.hpp"
 #include "operators/policies.hpp"
 
 #include <memory>
