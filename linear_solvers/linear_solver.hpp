@@ -75,11 +75,16 @@ struct LinearSolverInfo {
   // A general matrix is taken only if a positive row scaling makes it symmetric
   // (row_symmetrisation.hpp); others are refused.
   bool needs_symmetrisable = false;
+  std::string method;         // Krylov method, or "direct" (the KSP type, in PETSc's terms)
+  std::string preconditioner; // (the PC type)
 };
 
 // Every registered solver, in a stable order.
 std::vector<LinearSolverInfo> linear_solver_list();
 bool is_linear_solver(const std::string& name);
+// The registered solver of this method and preconditioner; throws std::invalid_argument listing
+// the valid methods, or the valid preconditioners of the method.
+std::string linear_solver_name(const std::string& method, const std::string& preconditioner);
 // Builds the solver named in settings; throws std::invalid_argument listing the valid names if
 // unknown.
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings);

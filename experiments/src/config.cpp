@@ -258,9 +258,16 @@ RunConfig parse_config(const std::string& text, const std::string& source_name,
       } catch (const ReferenceFileError& e) {
         origins.fail(key, fmt::format("expected a reference curve: {}", e.what()));
       }
-  validate_config(config, [&](const std::string& key, const std::string& message) {
+  const ConfigFailure fail = [&](const std::string& key, const std::string& message) {
     origins.fail(key, message);
-  });
+  };
+  resolve_solver_choice(
+      config.solver,
+      [&](const std::string& key) {
+        return origins.overridden.count(key) ? 2 : origins.lines.count(key) ? 1 : 0;
+      },
+      fail);
+  validate_config(config, fail);
   return config;
 }
 

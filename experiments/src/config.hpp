@@ -107,6 +107,10 @@ struct PoliciesConfig {
 
 struct SolverConfig {
   std::string name = "eigen_cg_ic";
+  // The same choice as a method and a preconditioner (PETSc's KSP and PC types); given with or
+  // without name, they must name the same registry entry (resolve_solver_choice).
+  std::string method = "cg";
+  std::string preconditioner = "ic";
   double tolerance = 1e-8;
   int max_iterations = 10000;
   bool warm_start = true;

@@ -128,6 +128,8 @@ void visit_fields(PoliciesConfig& s, Visitor&& v) {
 template <class Visitor>
 void visit_fields(SolverConfig& s, Visitor&& v) {
   v("name", s.name, one_of(policy_names("solver")));
+  v("method", s.method, one_of(solver_methods()));
+  v("preconditioner", s.preconditioner, one_of(solver_preconditioners()));
   v("tolerance", s.tolerance, positive(1.0));
   v("max_iterations", s.max_iterations, between(1, 1e8));
   v("warm_start", s.warm_start, any());

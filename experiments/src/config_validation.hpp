@@ -22,6 +22,14 @@ constexpr double max_snapshots = 1e4;
 constexpr double max_probes = 1e3;
 void validate_time_and_output(const RunConfig& config, const ConfigFailure& fail);
 
+// The solver's registry entry from solver.name or from solver.method and solver.preconditioner,
+// whichever were given at the highest level (source(key): 0 = default, 1 = the config file, 2 = a
+// --set): an override of any of them replaces the file's choice. Given at one level, name and the
+// pair must agree. Leaves all three filled in (solver_validation.cpp).
+void resolve_solver_choice(SolverConfig& solver,
+                           const std::function<int(const std::string&)>& source,
+                           const ConfigFailure& fail);
+
 // Why solver.petsc_options cannot solve the PPE of these policies (a symmetric-only KSP or PC on a
 // general matrix), or "" (solver_validation.cpp).
 std::string petsc_option_conflict(const RunConfig& config);

@@ -4,6 +4,8 @@
 #include "methods/step_policies.hpp"
 #include "operators/policies.hpp"
 
+#include <algorithm>
+
 namespace mpslab {
 namespace {
 
@@ -37,10 +39,12 @@ std::vector<CatalogueAxis> policy_catalogue() {
   CatalogueAxis solvers{"solver", {}};
   for (const auto& info : linear_solver_list())
     solvers.entries.push_back(
-        {info.name, info.description + (info.needs_symmetric ? " [symmetric matrices only]"
-                                        : info.needs_symmetrisable
-                                            ? " [symmetric or row-scaled symmetric matrices only]"
-                                            : "")});
+        {info.name,
+         info.description +
+             (info.needs_symmetric       ? " [symmetric matrices only]"
+              : info.needs_symmetrisable ? " [symmetric or row-scaled symmetric matrices only]"
+                                         : "") +
+             " (method = " + info.method + ", preconditioner = " + info.preconditioner + ")"});
   axes.push_back(std::move(solvers));
   return axes;
 }
@@ -54,6 +58,26 @@ std::vector<std::string> policy_names(std::string_view axis) {
       return names;
     }
   return {};
+}
+
+namespace {
+
+std::vector<std::string> unique_in_order(std::string LinearSolverInfo::*field) {
+  std::vector<std::string> out;
+  for (const auto& info : linear_solver_list())
+    if (std::find(out.begin(), out.end(), info.*field) == out.end())
+      out.push_back(info.*field);
+  return out;
+}
+
+} // namespace
+
+std::vector<std::string> solver_methods() {
+  return unique_in_order(&LinearSolverInfo::method);
+}
+
+std::vector<std::string> solver_preconditioners() {
+  return unique_in_order(&LinearSolverInfo::preconditioner);
 }
 
 } // namespace mpslab

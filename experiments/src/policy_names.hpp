@@ -22,5 +22,9 @@ struct CatalogueAxis {
 
 std::vector<CatalogueAxis> policy_catalogue();
 std::vector<std::string> policy_names(std::string_view axis);
+// The solver registry's methods and preconditioners (solver.method, solver.preconditioner), each
+// once, in registry order.
+std::vector<std::string> solver_methods();
+std::vector<std::string> solver_preconditioners();
 
 } // namespace mpslab

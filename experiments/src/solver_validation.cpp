@@ -1,14 +1,45 @@
-// PETSc options checked when the config is read (config_validation.hpp): a Krylov method or
-// preconditioner for symmetric matrices only, on the general matrix of these policies, would be
-// refused by PETSc at the first step.
+// The solver choice when the config is read (config_validation.hpp): solver.name against
+// solver.method and solver.preconditioner, and PETSc options (a Krylov method or preconditioner
+// for symmetric matrices only, on the general matrix of these policies, would be refused by PETSc
+// at the first step).
 #include "experiments/src/config_validation.hpp"
 #include "experiments/src/step_settings.hpp"
+#include "linear_solvers/linear_solver.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace mpslab {
+
+void resolve_solver_choice(SolverConfig& s, const std::function<int(const std::string&)>& source,
+                           const ConfigFailure& fail) {
+  const int by_name = source("solver.name");
+  const int by_pair = std::max(source("solver.method"), source("solver.preconditioner"));
+  if (by_pair > 0 && by_pair >= by_name) {
+    std::string name;
+    try {
+      name = linear_solver_name(s.method, s.preconditioner);
+    } catch (const std::invalid_argument& e) {
+      fail(source("solver.preconditioner") >= source("solver.method") ? "solver.preconditioner"
+                                                                      : "solver.method",
+           e.what());
+    }
+    if (by_name == by_pair && name != s.name)
+      fail("solver.name",
+           fmt::format("expected the solver that solver.method = '{}' and solver.preconditioner "
+                       "= '{}' name, '{}', or only one of the two ways; got '{}'",
+                       s.method, s.preconditioner, name, s.name));
+    s.name = name;
+    return;
+  }
+  for (const auto& info : linear_solver_list())
+    if (info.name == s.name) {
+      s.method = info.method;
+      s.preconditioner = info.preconditioner;
+    }
+}
 
 std::string petsc_option_conflict(const RunConfig& c) {
   if (c.solver.name.rfind("petsc", 0) != 0)

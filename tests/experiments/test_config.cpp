@@ -126,3 +126,34 @@ TEST_CASE("resolved.toml reproduces the effective config", "[config]") {
   REQUIRE(again.probes.size() == 1);
   CHECK(again.probes[0].name == "floor");
 }
+
+TEST_CASE("solver.method and solver.preconditioner choose a solver as solver.name does",
+          "[config]") {
+  const RunConfig by_pair = parse_config(
+      minimal + "[solver]\nmethod = \"cg\"\npreconditioner = \"block_mic\"\n", "case.toml");
+  CHECK(by_pair.solver.name == "pcg_block_mic");
+  const RunConfig by_name = parse_config(minimal + "[solver]\nname = \"umfpack\"\n", "case.toml");
+  CHECK(by_name.solver.method == "direct");
+  CHECK(by_name.solver.preconditioner == "lu");
+  // The defaults agree with each other.
+  const RunConfig defaults = parse_config(minimal, "case.toml");
+  CHECK(defaults.solver.name == "eigen_cg_ic");
+  CHECK(defaults.solver.method == "cg");
+  CHECK(defaults.solver.preconditioner == "ic");
+  // Both ways at one level must agree; an override of either replaces the file's choice.
+  const std::string both = minimal + "[solver]\nname = \"cholmod\"\nmethod = \"cg\"\n"
+                                     "preconditioner = \"jacobi\"\n";
+  CHECK_THAT(error_of(both), Catch::Contains("solver.name") && Catch::Contains("eigen_cg_jacobi"));
+  CHECK(parse_config(both, "case.toml", {"solver.name=cholmod"}).solver.method == "direct");
+  CHECK(parse_config(both, "case.toml", {"solver.method=bicgstab", "solver.preconditioner=ilut"})
+            .solver.name == "eigen_bicgstab_ilut");
+  // A preconditioner the method does not have lists the ones it has.
+  const std::string e = error_of(minimal, {"solver.method=bicgstab"});
+  CHECK_THAT(e, Catch::Contains("solver.") && Catch::Contains("jacobi, ilut"));
+  CHECK_THAT(error_of(minimal, {"solver.method=gmres"}),
+             Catch::Contains("solver.method") && Catch::Contains("cg, bicgstab, direct"));
+  // resolved.toml keeps all three, and reads back to the same choice.
+  const RunConfig again = parse_config(to_toml(by_pair), "case.toml");
+  CHECK(again.solver.name == "pcg_block_mic");
+  CHECK(to_toml(again) == to_toml(by_pair));
+}
