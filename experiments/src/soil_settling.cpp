@@ -20,29 +20,31 @@ std::vector<double> moving_average(std::span<const double> t, std::span<const do
   return out;
 }
 
+SettleTime settle_time(std::span<const double> t, std::span<const double> smooth, double threshold,
+                       double hold) {
+  if (t.empty())
+    return {};
+  std::size_t first_below = smooth.size(); // of the final run of samples below the threshold
+  while (first_below > 0 && smooth[first_below - 1] <= threshold)
+    --first_below;
+  if (first_below == smooth.size())
+    return {t.back(), false}; // still above at the end
+  const double time = t[first_below];
+  return {time, t.back() - time >= hold};
+}
+
 SettlingFigures settling_figures(std::span<const double> t, std::span<const double> energy,
                                  double window) {
   SettlingFigures f;
+  f.hold = 2 * window;
   if (t.empty())
     return f;
   const auto smooth = moving_average(t, energy, window);
   f.peak = *std::max_element(smooth.begin(), smooth.end());
-  auto settle = [&](double fraction, bool& settled) {
-    std::size_t last_above = 0;
-    bool any = false;
-    for (std::size_t k = 0; k < smooth.size(); ++k)
-      if (smooth[k] >= fraction * f.peak) {
-        last_above = k;
-        any = true;
-      }
-    settled = !any || last_above + 1 < smooth.size();
-    if (!any)
-      return t.front();
-    return settled ? t[last_above + 1] : t.back();
-  };
-  bool settled_5 = false;
-  f.settle_time_1pct = settle(0.01, f.settled);
-  f.settle_time_5pct = settle(0.05, settled_5);
+  auto censored = [&](SettleTime s) { return s.settled ? s : SettleTime{t.back(), false}; };
+  f.relative_1pct = censored(settle_time(t, smooth, 0.01 * f.peak, f.hold));
+  f.relative_5pct = censored(settle_time(t, smooth, 0.05 * f.peak, f.hold));
+  f.absolute = censored(settle_time(t, smooth, absolute_settle_threshold, f.hold));
   return f;
 }
 

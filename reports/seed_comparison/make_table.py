@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 # Fed by experiments/seed_comparison/run (the seed comparison, docs/method.md section 6): reads the run folders
-# <runs>/<model>/seed_<k>/summary.json (+ resolved.toml) of one case and writes summary.csv (one row per model, means
-# over the ensemble), runs.csv (one row per run, with status and failure reason) and table.md.
-# Means are over the runs that completed; when none completed, over all runs (and table.md says so).
+# <runs>/<model>/seed_<k>/summary.json (+ resolved.toml) of one case and writes summary.csv (one row per model,
+# medians over the ensemble), runs.csv (one row per run, with status and failure reason) and table.md.
+# Medians are over the runs that completed; when none completed, over all runs (and table.md says so). The settle
+# times with censoring, and the claims, are claims.py's.
 import argparse
 import csv
 import math
@@ -13,11 +14,12 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from runs_common import LABELS, MODELS, case_description, model_runs, summary  # noqa: E402
+from ensemble_statistics import settle  # noqa: E402
+from runs_common import LABELS, MODELS, case_description, model_runs, summary, timeseries  # noqa: E402
 
 COLUMNS = ["model", "ensemble", "fluid", "soil", "wall", "dummy", "groups", "soil_mass_per_grain_kg", "steps",
            "wall_time_s", "us_per_particle_step", "ppe_iterations_mean", "soil_peak_kinetic_energy", "settle_time_s",
-           "settle_time_s_std", "settle_time_5pct_s", "soil_centroid_travel_m"]
+           "settle_time_s_iqr", "settle_time_5pct_s", "soil_centroid_travel_m"]
 
 
 def mass_per_grain(folder, counts):
@@ -33,6 +35,9 @@ def run_row(model, folder):
     s = summary(folder)
     c = s.get("counts", {})
     soil = s.get("soil", {})
+    ts = timeseries(folder)
+    t, e = ts.get("t", []), ts.get("soil_kinetic_energy", [])
+    settle_1, settle_5 = settle(t, e, relative=0.01), settle(t, e, relative=0.05)
     return {"model": model, "seed": folder.name.split("_")[1], "status": s.get("status", ""),
             "simulated_time_s": s.get("simulated_time", float("nan")), "reason": s.get("reason", ""),
             "fluid": c.get("fluid"), "soil": c.get("soil"), "wall": c.get("wall"), "dummy": c.get("dummy"),
@@ -41,8 +46,7 @@ def run_row(model, folder):
             "us_per_particle_step": s.get("timing", {}).get("us_per_particle_step"),
             "ppe_iterations_mean": s.get("ppe", {}).get("iterations_mean"),
             "soil_peak_kinetic_energy": soil.get("peak_kinetic_energy"),
-            "settle_time_s": soil.get("settle_time_s"), "settled": soil.get("settled"),
-            "settle_time_5pct_s": soil.get("settle_time_5pct_s"),
+            "settle_time_s": settle_1[0], "settled": settle_1[1], "settle_time_5pct_s": settle_5[0],
             "soil_centroid_travel_m": soil.get("centroid_travel_m"),
             "max_overlap_fraction": soil.get("max_overlap_fraction"),
             "isolated_fluid_fraction_max": s.get("validation", {}).get("isolated_fluid_fraction_max"),
@@ -58,16 +62,20 @@ def num(x):
         return float("nan")
 
 
-def mean(rows, key):
+def finite(rows, key):
     v = [num(r[key]) for r in rows]
-    v = [x for x in v if math.isfinite(x)]
-    return float(np.mean(v)) if v else float("nan")
+    return [x for x in v if math.isfinite(x)]
 
 
-def std(rows, key):
-    v = [num(r[key]) for r in rows]
-    v = [x for x in v if math.isfinite(x)]
-    return float(np.std(v, ddof=1)) if len(v) > 1 else float("nan")
+def median(rows, key):
+    v = finite(rows, key)
+    return float(np.median(v)) if v else float("nan")
+
+
+def iqr(rows, key):
+    """(25th, 75th) percentiles, or NaNs for fewer than two values."""
+    v = finite(rows, key)
+    return (float(np.percentile(v, 25)), float(np.percentile(v, 75))) if len(v) > 1 else (float("nan"),) * 2
 
 
 def g(x, digits=4):
@@ -104,17 +112,19 @@ def main():
         for k in ["fluid", "soil", "wall", "dummy", "groups", "soil_mass_per_grain_kg", "steps", "wall_time_s",
                   "us_per_particle_step", "ppe_iterations_mean", "soil_peak_kinetic_energy", "settle_time_s",
                   "settle_time_5pct_s", "soil_centroid_travel_m"]:
-            row[k] = mean(use, k)
+            row[k] = median(use, k)
         for k in ["fluid", "soil", "wall", "dummy", "groups", "steps"]:
             row[k] = int(round(row[k])) if math.isfinite(row[k]) else row[k]
-        row["settle_time_s_std"] = std(use, "settle_time_s")
-        row["_peak_std"] = std(use, "soil_peak_kinetic_energy")
-        row["_travel_std"] = std(use, "soil_centroid_travel_m")
-        row["_settle5_std"] = std(use, "settle_time_5pct_s")
+        q = iqr(use, "settle_time_s")
+        row["settle_time_s_iqr"] = q[1] - q[0]
+        row["_settle_iqr"] = q
+        row["_peak_iqr"] = iqr(use, "soil_peak_kinetic_energy")
+        row["_travel_iqr"] = iqr(use, "soil_centroid_travel_m")
+        row["_settle5_iqr"] = iqr(use, "settle_time_5pct_s")
         row["_settled"] = sum(1 for r in use if r["settled"])
         row["_failed"] = len(runs) - len(done)
         row["_completed"] = len(done)
-        row["_sim_time"] = mean(runs, "simulated_time_s")
+        row["_sim_time"] = median(runs, "simulated_time_s")
         worst = lambda k: max([num(r[k]) for r in runs if math.isfinite(num(r[k]))], default=float("nan"))  # noqa
         row["_overlap_max"] = worst("max_overlap_fraction")
         row["_spray_max"] = worst("isolated_fluid_fraction_max")
@@ -147,7 +157,8 @@ def main():
     def add(name, fn):
         lines.append("| %s | %s |" % (name, " | ".join(fn(r) for r in model_rows)))
 
-    pm = lambda r, k, s: g(r[k]) + ("" if not math.isfinite(r[s]) else " ± " + g(r[s], 2))  # noqa: E731
+    pm = lambda r, k, s: g(r[k]) + ("" if not math.isfinite(r[s][0]) else " (%s-%s)" % (g(r[s][0], 3),  # noqa
+                                                                                       g(r[s][1], 3)))
     add("runs (completed / failed)", lambda r: "%d / %d" % (r["_completed"], r["_failed"]))
     add("simulated time reached (s)", lambda r: g(r["_sim_time"]))
     add("fluid / soil / wall / dummy particles", lambda r: "%s / %s / %s / %s" % tuple(g(r[k]) for k in
@@ -158,18 +169,18 @@ def main():
     add("wall time (s)", lambda r: g(r["wall_time_s"]))
     add("us per particle-step", lambda r: g(r["us_per_particle_step"]))
     add("PPE iterations (mean)", lambda r: g(r["ppe_iterations_mean"]))
-    add("soil peak kinetic energy (J/m, smoothed 0.1 s)", lambda r: pm(r, "soil_peak_kinetic_energy", "_peak_std"))
+    add("soil peak kinetic energy (J/m, smoothed 0.1 s)", lambda r: pm(r, "soil_peak_kinetic_energy", "_peak_iqr"))
     nf = lambda r, f: "n/a: no run completed" if not r["_completed"] else f(r)  # noqa: E731
-    add("settle time 1 % (s)", lambda r: nf(r, lambda r: pm(r, "settle_time_s", "settle_time_s_std")))
+    add("settle time 1 % (s)", lambda r: nf(r, lambda r: pm(r, "settle_time_s", "_settle_iqr")))
     add("settled by the end (runs)", lambda r: "%d of %d" % (r["_settled"], r["ensemble"]))
-    add("settle time 5 % (s)", lambda r: nf(r, lambda r: pm(r, "settle_time_5pct_s", "_settle5_std")))
-    add("soil centroid travel (m)", lambda r: pm(r, "soil_centroid_travel_m", "_travel_std"))
+    add("settle time 5 % (s)", lambda r: nf(r, lambda r: pm(r, "settle_time_5pct_s", "_settle5_iqr")))
+    add("soil centroid travel (m)", lambda r: pm(r, "soil_centroid_travel_m", "_travel_iqr"))
     add("largest DEM overlap, worst run (% of the smaller diameter)", lambda r: g(100 * r["_overlap_max"], 2))
     add("isolated fluid particles, worst run's peak (%)", lambda r: g(100 * r["_spray_max"], 2))
-    lines += ["", "Mean ± sample standard deviation over the ensemble. Settle time: first time after which the soil "
-              "kinetic energy (translation + rotation), smoothed over 0.1 s, stays below 1 % (5 %) of its peak; soil "
-              "that has not settled by the end reports the end time (summary.csv keeps, for runs that failed, the failure time "
-              "the run reported). Energies and masses are per metre depth (2D).",
+    lines += ["", "Median (interquartile range) over the completed runs. Settle time: the first time after which the soil "
+              "kinetic energy, translation + rotation, smoothed over 0.1 s, stays at or below 1 % (5 %) of its peak, "
+              "for at least 0.2 s; a run not settled reports its end (ensemble_statistics.py, the rule of summary.json "
+              "in current builds). With censoring, an absolute threshold and the claims' statistics: claims.md. Energies and masses are per metre depth (2D).",
               ""]
     failed = [r for r in all_runs if r["status"] != "completed"]
     if notes or failed:
@@ -182,7 +193,7 @@ def main():
     if builds:
         lines += ["mpslab builds of the runs (build.git_revision in summary.json): %s." % ", ".join("`%s`" % b for b in builds),
                   ""]
-    lines.append("Per-run figures: runs.csv. Figures: snapshots.png, soil_energy.png.")
+    lines.append("Per-run figures: runs.csv. Claims: claims.md. Figures: snapshots.png, soil_energy.png, kaplan_meier.png.")
     (out / "table.md").write_text("\n".join(lines) + "\n")
     print("wrote %s" % (out / "table.md"))
     return 0

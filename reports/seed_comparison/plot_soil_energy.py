@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 # Fed by experiments/seed_comparison/run (the seed comparison): reads <runs>/<model>/seed_<k>/timeseries.csv
 # and summary.json and draws soil_energy.png: the soil kinetic energy (translation + rotation) against time, smoothed
-# over 0.1 s (centred, the rule of the settle time), every run of every model (thin) and the ensemble mean (thick),
-# with the 1 % settle times marked; log scale. A lower panel shows the raw (unsmoothed) energy at the output interval,
+# over 0.1 s (centred, the rule of the settle time), every run of every model (thin) and the ensemble median with
+# its interquartile band over the runs that reached each time (thick), with the 1 % settle times marked; log scale. A lower panel shows the raw (unsmoothed) energy at the output interval,
 # so that a run that failed early is not read through the smoothing window.
 import argparse
 import sys
@@ -47,10 +47,18 @@ def main():
                 ax.axvline(soil["settle_time_s"], color=COLORS[model], lw=0.5, ls="--", alpha=0.5)
         if not curves:
             continue
-        n = min(len(c[0]) for c in curves)
-        mean = np.mean([c[1][:n] for c in curves], axis=0)
-        ax.plot(curves[0][0][:n], np.maximum(mean, 1e-12), color=COLORS[model], lw=1.8,
-                label="%s (N = %d)" % (LABELS[model], len(curves)))
+        # Median and interquartile band over the runs that reached each time (a failed run leaves the ensemble
+        # at its failure; the label gives the count at the end).
+        grid = max((c[0] for c in curves), key=len)
+        values = np.full((len(curves), len(grid)), np.nan)
+        for k, (t, smooth) in enumerate(curves):
+            values[k, :len(t)] = smooth[:len(grid)]
+        median = np.nanmedian(values, axis=0)
+        q1, q3 = np.nanpercentile(values, 25, axis=0), np.nanpercentile(values, 75, axis=0)
+        ax.fill_between(grid, np.maximum(q1, 1e-12), np.maximum(q3, 1e-12), color=COLORS[model], alpha=0.15, lw=0)
+        reached = int(np.count_nonzero(np.isfinite(values[:, -1])))
+        ax.plot(grid, np.maximum(median, 1e-12), color=COLORS[model], lw=1.8,
+                label="%s (N = %d, %d at the end)" % (LABELS[model], len(curves), reached))
         drawn += 1
     if not drawn:
         print("plot_soil_energy: no runs in %s" % a.runs, file=sys.stderr)
@@ -61,7 +69,8 @@ def main():
     raw.set_ylabel("raw soil kinetic energy (J/m)")
     raw.grid(alpha=0.3, which="both")
     ax.set_ylabel("soil kinetic energy (J per m depth), 0.1 s mean")
-    ax.set_title("Soil kinetic energy (thin: runs, dotted: failed runs, dashed: 1 % settle times)", fontsize=9)
+    ax.set_title("Soil kinetic energy (thick: median, band: IQR; thin: runs, dotted: failed runs, dashed: 1 % settle "
+                 "times)", fontsize=9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     fig.tight_layout()
