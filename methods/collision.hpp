@@ -15,6 +15,8 @@
 // move since it was built).
 #pragma once
 
+#include "operators/policy_parameter.hpp"
+
 #include "operators/neighbour_list.hpp"
 #include "operators/particle_loop.hpp"
 
@@ -32,6 +34,19 @@ struct TextbookCollision {
   double alpha_c = 0.5;
   double alpha_c_soil = 0.5;
   double alpha_c_wall = 0.5;
+  static constexpr auto parameters() {
+    return std::array{
+        PolicyParameter<TextbookCollision>{"collision_restitution", &TextbookCollision::restitution,
+                                           0.0, 1.0, false, "restitution e of a colliding pair"},
+        PolicyParameter<TextbookCollision>{
+            "collision_ratio", &TextbookCollision::alpha_c, 0.0, 1.0, false,
+            "alpha_c of fluid-fluid pairs: d_c = (L_i + L_j)/2 - (1 - alpha_c) min(L)"},
+        PolicyParameter<TextbookCollision>{"collision_soil_ratio", &TextbookCollision::alpha_c_soil,
+                                           0.0, 1.0, false, "alpha_c of fluid-soil pairs"},
+        PolicyParameter<TextbookCollision>{"collision_wall_ratio", &TextbookCollision::alpha_c_wall,
+                                           0.0, 1.0, false,
+                                           "alpha_c of fluid-wall and fluid-dummy pairs"}};
+  }
 
   // Returns the number of colliding pairs seen.
   std::size_t apply(ParticleCloud<2>& cloud, const NeighbourList<2>& list, double dt) const {

@@ -7,6 +7,8 @@
 // source is -(gamma / dt^2)(n* - n0)/n0 and the diagonal gains alpha / dt^2.
 #pragma once
 
+#include "operators/policy_parameter.hpp"
+
 #include <string_view>
 
 namespace mpslab {
@@ -18,6 +20,14 @@ struct DensityConstraint {
   static constexpr bool uses_divergence = false;
   double gamma = 1.0;
   double alpha = 0.45e-9; // 1/Pa
+  static constexpr auto parameters() {
+    return std::array{PolicyParameter<DensityConstraint>{
+                          "density_gamma", &DensityConstraint::gamma, 0.0, 1.0, false,
+                          "relaxation gamma of the density source (textbook sample code 0.2)"},
+                      PolicyParameter<DensityConstraint>{
+                          "density_compressibility", &DensityConstraint::alpha, 0.0, 1e-3, false,
+                          "compressibility alpha in 1/Pa, on the PPE diagonal"}};
+  }
 
   // Source s_i of lap(p)/rho = s_i, and the diagonal term alpha / dt^2.
   double source(double dt, double n, double n0, double /*div_u*/) const {

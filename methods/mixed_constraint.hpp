@@ -7,6 +7,8 @@
 // alpha = 0.
 #pragma once
 
+#include "operators/policy_parameter.hpp"
+
 #include <string_view>
 
 namespace mpslab {
@@ -18,6 +20,14 @@ struct MixedConstraint {
   static constexpr bool uses_divergence = true;
   double gamma = 0.01;
   double alpha = 0.0;
+  static constexpr auto parameters() {
+    return std::array{
+        PolicyParameter<MixedConstraint>{"mixed_gamma", &MixedConstraint::gamma, 0.0, 1.0, false,
+                                         "weight gamma of the density term of the mixed source"},
+        PolicyParameter<MixedConstraint>{"mixed_compressibility", &MixedConstraint::alpha, 0.0,
+                                         1e-3, false,
+                                         "compressibility alpha in 1/Pa, on the PPE diagonal"}};
+  }
 
   double source(double dt, double n, double n0, double div_u) const {
     return div_u / dt - gamma / (dt * dt) * (n - n0) / n0;

@@ -18,6 +18,8 @@
 // ablation axis.
 #pragma once
 
+#include "operators/policy_parameter.hpp"
+
 #include "operators/free_surface.hpp"
 #include "operators/neighbour_list.hpp"
 #include "operators/particle_loop.hpp"
@@ -43,6 +45,14 @@ struct FickianShifting {
   static constexpr bool active = true;
   double coefficient = 0.01; // A
   double max_shift = 0.1;    // s_max, in the particle's diameter
+  static constexpr auto parameters() {
+    return std::array{
+        PolicyParameter<FickianShifting>{"shifting_coefficient", &FickianShifting::coefficient, 0.0,
+                                         1.0, false, "A of dr = -A l0^2 grad C"},
+        PolicyParameter<FickianShifting>{"shifting_max", &FickianShifting::max_shift, 0.0, 0.5,
+                                         false,
+                                         "largest shift per step, in the particle diameter"}};
+  }
 
   // Shifts the fluid particles of cloud; surface[i] flags the free surface at these positions.
   // One pass over each particle's pairs gives grad C (weights at re_n), whether a surface

@@ -11,6 +11,7 @@
 #include "operators/alpha_shape.hpp"
 #include "operators/neighbour_list.hpp"
 #include "operators/particle_cloud.hpp"
+#include "operators/policy_parameter.hpp"
 #include "operators/reference_values.hpp"
 
 #include <span>
@@ -26,6 +27,11 @@ struct AlphaShapeSurface {
       "boundary vertex of the 2D alpha shape of the particle centres, radius 1.2 l0 (CGAL; "
       "geometric reference)";
   double alpha_radius = 1.2; // in units of l0
+  static constexpr auto parameters() {
+    return std::array{PolicyParameter<AlphaShapeSurface>{
+        "alpha_radius", &AlphaShapeSurface::alpha_radius, 0.71, 10.0, false,
+        "radius of the empty disc, in l0 (above l0/sqrt(2), the lattice circumradius)"}};
+  }
 };
 
 template <int D>

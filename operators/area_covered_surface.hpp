@@ -15,6 +15,7 @@
 
 #include "operators/area_surface.hpp"
 #include "operators/kernel.hpp"
+#include "operators/policy_parameter.hpp"
 
 #include <algorithm>
 #include <array>
@@ -115,6 +116,11 @@ struct AreaCoveredSurface {
   static constexpr std::string_view description =
       "area test with large neighbours counted by the lattice points they cover, c' = 0.97";
   double c = 0.97;
+  static constexpr auto parameters() {
+    return std::array{PolicyParameter<AreaCoveredSurface>{
+        "area_c", &AreaCoveredSurface::c, 0.0, 1.0, true,
+        "surface when the neighbours cover less than c' of the full area"}};
+  }
 
   template <int D>
   bool at(std::size_t i, NeighbourRange<D> pairs, const ParticleCloud<D>& cloud,

@@ -9,6 +9,7 @@
 #include "operators/area_surface.hpp"
 #include "operators/neighbour_list.hpp"
 #include "operators/particle_cloud.hpp"
+#include "operators/policy_parameter.hpp"
 #include "operators/reference_values.hpp"
 
 #include <span>
@@ -21,6 +22,11 @@ struct AreaScaledSurface {
   static constexpr std::string_view description =
       "sum V_j w_ij < c' V0_i with the size-scaled weight (seed's literal form), c' = 0.97";
   double c = 0.97;
+  static constexpr auto parameters() {
+    return std::array{PolicyParameter<AreaScaledSurface>{
+        "area_c", &AreaScaledSurface::c, 0.0, 1.0, true,
+        "surface when the neighbours cover less than c' of the full area"}};
+  }
 
   template <int D>
   bool at(std::size_t i, NeighbourRange<D> pairs, const ParticleCloud<D>& cloud,

@@ -9,6 +9,7 @@
 
 #include "operators/neighbour_list.hpp"
 #include "operators/particle_cloud.hpp"
+#include "operators/policy_parameter.hpp"
 #include "operators/reference_values.hpp"
 
 #include <span>
@@ -29,6 +30,11 @@ struct AreaSurface {
   static constexpr std::string_view description =
       "sum V_j w(r_ij, R_ij) < c' V0_i, unscaled weight, c' = 0.97 (EMPS)";
   double c = 0.97;
+  static constexpr auto parameters() {
+    return std::array{PolicyParameter<AreaSurface>{
+        "area_c", &AreaSurface::c, 0.0, 1.0, true,
+        "surface when the neighbours cover less than c' of the full area"}};
+  }
 
   template <int D>
   bool at(std::size_t i, NeighbourRange<D> pairs, const ParticleCloud<D>& cloud,

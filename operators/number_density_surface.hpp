@@ -5,6 +5,7 @@
 
 #include "operators/neighbour_list.hpp"
 #include "operators/particle_cloud.hpp"
+#include "operators/policy_parameter.hpp"
 #include "operators/reference_values.hpp"
 
 #include <span>
@@ -17,6 +18,10 @@ struct NumberDensitySurface {
   static constexpr std::string_view description =
       "n_i < beta n0_i, beta = 0.97 (Koshizuka & Oka 1996)";
   double beta = 0.97;
+  static constexpr auto parameters() {
+    return std::array{PolicyParameter<NumberDensitySurface>{
+        "beta", &NumberDensitySurface::beta, 0.0, 1.0, true, "surface when n_i < beta n0_i"}};
+  }
 
   template <int D>
   bool at(std::size_t i, NeighbourRange<D> /*pairs*/, const ParticleCloud<D>& /*cloud*/,

@@ -2,6 +2,7 @@
 // symmetry.
 #include "operators/policies.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -10,22 +11,35 @@
 namespace mpslab {
 namespace {
 
-double parse_positive(std::string_view key, std::string_view value) {
+double parse_number(std::string_view key, std::string_view value) {
   double x = 0.0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), x);
-  if (error != std::errc{} || end != value.data() + value.size() || !std::isfinite(x) || !(x > 0.0))
+  if (error != std::errc{} || end != value.data() + value.size() || !std::isfinite(x))
+    throw std::invalid_argument("policies." + std::string(key) + ": expected a number, got '" +
+                                std::string(value) + "'");
+  return x;
+}
+
+double parse_positive(std::string_view key, std::string_view value) {
+  const double x = parse_number(key, value);
+  if (!(x > 0.0))
     throw std::invalid_argument("policies." + std::string(key) +
                                 ": expected a positive number, got '" + std::string(value) + "'");
   return x;
 }
 
-template <class Surface>
-Surface& chosen_surface(OperatorPolicies& policies, std::string_view key) {
-  if (auto* surface = std::get_if<Surface>(&policies.free_surface))
-    return *surface;
-  throw std::invalid_argument(
-      "policies." + std::string(key) + " applies to free_surface = " + std::string(Surface::name) +
-      ", but free_surface is " + std::string(policy_name(policies.free_surface)));
+// The keys of every declared free-surface parameter, once each.
+std::vector<std::string> free_surface_parameter_keys() {
+  std::vector<std::string> keys;
+  [&]<std::size_t... k>(std::index_sequence<k...>) {
+    (for_each_parameter<std::variant_alternative_t<k, FreeSurfacePolicy>>([&](const auto& p) {
+       if (std::find(keys.begin(), keys.end(), p.key) == keys.end())
+         keys.emplace_back(p.key);
+     }),
+     ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<FreeSurfacePolicy>>{});
+  return keys;
 }
 
 } // namespace
@@ -47,25 +61,36 @@ void set_operator_policy(OperatorPolicies& policies, std::string_view key, std::
     policies.neighbours.re_n = parse_positive(key, value);
   else if (key == "re_lap")
     policies.neighbours.re_lap = parse_positive(key, value);
-  else if (key == "beta")
-    chosen_surface<NumberDensitySurface>(policies, key).beta = parse_positive(key, value);
-  else if (key == "area_c") {
-    const double c = parse_positive(key, value);
-    if (auto* area = std::get_if<AreaSurface>(&policies.free_surface))
-      area->c = c;
-    else if (auto* covered = std::get_if<AreaCoveredSurface>(&policies.free_surface))
-      covered->c = c;
-    else
-      chosen_surface<AreaScaledSurface>(policies, key).c = c;
-  } else if (key == "count_ratio")
-    chosen_surface<NeighbourCountSurface>(policies, key).ratio = parse_positive(key, value);
-  else if (key == "alpha_radius")
-    chosen_surface<AlphaShapeSurface>(policies, key).alpha_radius = parse_positive(key, value);
-  else
-    throw std::invalid_argument(
-        "unknown policies key '" + std::string(key) +
-        "'; valid: radius, weight, gradient, divergence, laplacian, free_surface, re_n, "
-        "re_lap, beta, area_c, count_ratio, alpha_radius");
+  else if (!free_surface_policies_with(key).empty()) {
+    if (!set_policy_parameter(policies.free_surface, key, parse_number(key, value)))
+      throw std::invalid_argument("policies." + std::string(key) + " applies to free_surface = " +
+                                  free_surface_policies_with(key) + ", but free_surface is " +
+                                  std::string(policy_name(policies.free_surface)));
+  } else {
+    std::string valid =
+        "radius, weight, gradient, divergence, laplacian, free_surface, re_n, re_lap";
+    for (const auto& k : free_surface_parameter_keys())
+      valid += ", " + k;
+    throw std::invalid_argument("unknown policies key '" + std::string(key) + "'; valid: " + valid);
+  }
+}
+
+std::string free_surface_policies_with(std::string_view key) {
+  std::string names;
+  [&]<std::size_t... k>(std::index_sequence<k...>) {
+    (for_each_parameter<std::variant_alternative_t<k, FreeSurfacePolicy>>([&](const auto& p) {
+       if (p.key == key)
+         names += (names.empty() ? "" : ", ") +
+                  std::string(std::variant_alternative_t<k, FreeSurfacePolicy>::name);
+     }),
+     ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<FreeSurfacePolicy>>{});
+  return names;
+}
+
+double parse_policy_number(std::string_view key, std::string_view value) {
+  return parse_number(key, value);
 }
 
 std::vector<OperatorPolicyAxis> operator_policy_axes() {

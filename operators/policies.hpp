@@ -52,6 +52,8 @@
 #include "operators/policy_registry.hpp"
 #include "operators/reference_values.hpp"
 
+#include "operators/policy_parameter.hpp"
+
 #include <concepts>
 #include <string_view>
 #include <tuple>
@@ -140,14 +142,16 @@ struct OperatorPolicies {
 // Sets one key of the [policies] table / `--policy key=value`:
 //   radius, weight, gradient, divergence, laplacian, free_surface   a policy name of that axis
 //   re_n, re_lap                                                     radii in diameters (> 0)
-//   beta          threshold of free_surface = number_density (0 < beta)
-//   area_c        c' of free_surface = area or area_scaled
-//   count_ratio   ratio of free_surface = neighbour_count
-//   alpha_radius  radius in l0 of free_surface = alpha_shape
-// A threshold key for a test that is not the chosen one is an error (it would be silently unused),
-// so set free_surface first. Throws std::invalid_argument naming the key and the valid names or
+//   a parameter that the chosen free-surface policy declares (its parameters(): beta, area_c,
+//   count_ratio, alpha_radius), within its declared range
+// A parameter of a test that is not the chosen one is an error (it would be silently unused), so
+// set free_surface first. Throws std::invalid_argument naming the key and the valid names or
 // values.
 void set_operator_policy(OperatorPolicies& policies, std::string_view key, std::string_view value);
+// The free-surface policies that declare a parameter `key`, comma-separated ("" if none).
+std::string free_surface_policies_with(std::string_view key);
+// A finite number, or std::invalid_argument naming policies.<key>.
+double parse_policy_number(std::string_view key, std::string_view value);
 
 // Every axis with its alternatives, for `mpslab list`.
 struct OperatorPolicyAxis {

@@ -116,8 +116,11 @@ int run_command(const RunArguments& args, int& argc, char**& argv) {
 int list_command(std::ostream& out) {
   for (const auto& axis : policy_catalogue()) {
     out << axis.axis << ":\n";
-    for (const auto& e : axis.entries)
+    for (const auto& e : axis.entries) {
       out << fmt::format("  {:<20} {}\n", e.name, e.description);
+      for (const auto& p : e.parameters)
+        out << fmt::format("      policies.{}\n", p);
+    }
   }
   return 0;
 }

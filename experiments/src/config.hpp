@@ -5,21 +5,22 @@
 // folder.
 #pragma once
 
-#include "methods/collision.hpp"
 #include "methods/dem_parameters.hpp"
-#include "methods/density_constraint.hpp"
-#include "methods/mixed_constraint.hpp"
-#include "methods/particle_shifting.hpp"
-#include "operators/alpha_shape_surface.hpp"
-#include "operators/area_surface.hpp"
-#include "operators/neighbour_count_surface.hpp"
-#include "operators/number_density_surface.hpp"
+#include "methods/step_policies.hpp"
+#include "operators/policies.hpp"
 
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace mpslab {
+
+// Every policy that declares parameters, one instance each in PoliciesConfig.
+using ParameterisedPolicies =
+    std::tuple<NumberDensitySurface, AreaSurface, AreaScaledSurface, AreaCoveredSurface,
+               NeighbourCountSurface, AlphaShapeSurface, DensityConstraint, MixedConstraint,
+               TextbookCollision, FickianShifting>;
 
 struct GeometryConfig {
   double tank_width = 0.6;
@@ -86,23 +87,12 @@ struct PoliciesConfig {
   std::string soil_boundary = "dirichlet";
   std::string shifting = "off";
   std::string escape = "remove";
-  // The numeric keys take their defaults from the policies that own them.
   double re_n = 2.1;
   double re_lap = 3.1;
-  double beta = NumberDensitySurface{}.beta;                  // number-density free surface
-  double area_c = AreaSurface{}.c;                            // c' of the area free surfaces
-  double count_ratio = NeighbourCountSurface{}.ratio;         // neighbour-count free surface
-  double alpha_radius = AlphaShapeSurface{}.alpha_radius;     // alpha-shape free surface, in l0
-  double density_gamma = DensityConstraint{}.gamma;           // relaxation (sample code 0.2)
-  double density_compressibility = DensityConstraint{}.alpha; // alpha in 1/Pa, PPE diagonal
-  double mixed_gamma = MixedConstraint{}.gamma;               // density term of the mixed source
-  double mixed_compressibility = MixedConstraint{}.alpha;     // alpha of the mixed source, 1/Pa
-  double collision_restitution = TextbookCollision{}.restitution;
-  double collision_ratio = TextbookCollision{}.alpha_c;           // alpha_c
-  double collision_soil_ratio = TextbookCollision{}.alpha_c_soil; // fluid-soil pairs
-  double collision_wall_ratio = TextbookCollision{}.alpha_c_wall; // fluid-wall, fluid-dummy
-  double shifting_coefficient = FickianShifting{}.coefficient;    // A, dr = -A l0^2 grad C
-  double shifting_max = FickianShifting{}.max_shift; // largest shift per step, in diameters
+  // The parameters of every policy that has some, each policy's own parameters() keys of the
+  // [policies] table (operators/policy_parameter.hpp), at their declared defaults until a config
+  // sets them. The chosen policy of each axis is copied from here (step_settings.cpp).
+  ParameterisedPolicies parameters;
 };
 
 struct SolverConfig {

@@ -109,20 +109,16 @@ void visit_fields(PoliciesConfig& s, Visitor&& v) {
   v("escape", s.escape, one_of(policy_names("escape")));
   v("re_n", s.re_n, between(1.0, 10.0));
   v("re_lap", s.re_lap, between(1.0, 10.0));
-  v("beta", s.beta, positive(1.0));
-  v("area_c", s.area_c, positive(1.0));
-  v("count_ratio", s.count_ratio, positive(1.0));
-  v("alpha_radius", s.alpha_radius, between(0.71, 10.0));
-  v("density_gamma", s.density_gamma, non_negative(1.0));
-  v("density_compressibility", s.density_compressibility, non_negative(1e-3));
-  v("mixed_gamma", s.mixed_gamma, non_negative(1.0));
-  v("mixed_compressibility", s.mixed_compressibility, non_negative(1e-3));
-  v("collision_restitution", s.collision_restitution, non_negative(1.0));
-  v("collision_ratio", s.collision_ratio, between(0.0, 1.0));
-  v("collision_soil_ratio", s.collision_soil_ratio, between(0.0, 1.0));
-  v("collision_wall_ratio", s.collision_wall_ratio, between(0.0, 1.0));
-  v("shifting_coefficient", s.shifting_coefficient, between(0.0, 1.0));
-  v("shifting_max", s.shifting_max, between(0.0, 0.5));
+  // Each policy's declared parameters; a key shared by two policies (area_c) is visited once per
+  // policy, so a value read sets both and resolved.toml writes it once.
+  std::apply(
+      [&](auto&... policy) {
+        (for_each_parameter<std::remove_cvref_t<decltype(policy)>>([&](const auto& p) {
+           v(p.key.data(), policy.*p.member, Check{p.min, p.max, p.min_exclusive});
+         }),
+         ...);
+      },
+      s.parameters);
 }
 
 template <class Visitor>

@@ -183,28 +183,13 @@ int run_operators_command(const OperatorsCommandArguments& arguments, std::ostre
       if (equals == std::string::npos)
         throw CommandError("--policy '" + setting + "': expected key=value");
       const std::string key = setting.substr(0, equals), value = setting.substr(equals + 1);
-      auto set_threshold =
-          [&](const FreeSurfacePolicy& kind) { // a threshold key acts on its own test in `tests`
-            for (auto& test : tests)
-              if (test.index() == kind.index()) {
-                OperatorPolicies scratch;
-                scratch.free_surface = test;
-                set_operator_policy(scratch, key, value);
-                test = scratch.free_surface;
-              }
-          };
       if (key == "free_surface") {
         only_test = policy_from_name_or_throw<FreeSurfacePolicy>("free_surface", value).index();
-      } else if (key == "beta") {
-        set_threshold(NumberDensitySurface{});
-      } else if (key == "area_c") {
-        set_threshold(AreaSurface{});
-        set_threshold(AreaScaledSurface{});
-        set_threshold(AreaCoveredSurface{});
-      } else if (key == "count_ratio") {
-        set_threshold(NeighbourCountSurface{});
-      } else if (key == "alpha_radius") {
-        set_threshold(AlphaShapeSurface{});
+      } else if (!free_surface_policies_with(key).empty()) {
+        // A threshold key acts on every test in `tests` that declares it.
+        const double x = parse_policy_number(key, value);
+        for (auto& test : tests)
+          set_policy_parameter(test, key, x);
       } else {
         set_operator_policy(policies, key, value);
       }

@@ -5,15 +5,34 @@
 #include "operators/policies.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <utility>
 
 namespace mpslab {
 namespace {
 
+template <class P>
+std::vector<std::string> parameter_lines() {
+  std::vector<std::string> lines;
+  for_each_parameter<P>([&](const PolicyParameter<P>& p) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", p.default_value());
+    lines.push_back(std::string(p.key) + " = " + value + " (" + admissible_range(p) +
+                    "): " + std::string(p.doc));
+  });
+  return lines;
+}
+
 template <class Variant>
 CatalogueAxis axis_of(std::string name) {
   CatalogueAxis axis{std::move(name), {}};
-  for (const auto& info : policy_list<Variant>())
-    axis.entries.push_back({std::string(info.name), std::string(info.description)});
+  [&]<std::size_t... k>(std::index_sequence<k...>) {
+    (axis.entries.push_back({std::string(std::variant_alternative_t<k, Variant>::name),
+                             std::string(std::variant_alternative_t<k, Variant>::description),
+                             parameter_lines<std::variant_alternative_t<k, Variant>>()}),
+     ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<Variant>>{});
   return axis;
 }
 
@@ -21,12 +40,12 @@ CatalogueAxis axis_of(std::string name) {
 
 std::vector<CatalogueAxis> policy_catalogue() {
   std::vector<CatalogueAxis> axes;
-  for (const auto& axis : operator_policy_axes()) {
-    CatalogueAxis a{std::string(axis.axis), {}};
-    for (const auto& info : axis.policies)
-      a.entries.push_back({std::string(info.name), std::string(info.description)});
-    axes.push_back(std::move(a));
-  }
+  axes.push_back(axis_of<RadiusPolicy>("radius"));
+  axes.push_back(axis_of<WeightPolicy>("weight"));
+  axes.push_back(axis_of<GradientPolicy>("gradient"));
+  axes.push_back(axis_of<DivergencePolicy>("divergence"));
+  axes.push_back(axis_of<LaplacianPolicy>("laplacian"));
+  axes.push_back(axis_of<FreeSurfacePolicy>("free_surface"));
   axes.push_back(axis_of<ConstraintPolicy>("constraint"));
   axes.push_back(axis_of<CollisionPolicy>("collision"));
   axes.push_back(axis_of<PpeDensityPolicy>("ppe_density"));

@@ -13,6 +13,8 @@ namespace mpslab {
 struct PolicyEntry {
   std::string name;
   std::string description;
+  // "beta = 0.97 (> 0 and <= 1): surface when n_i < beta n0_i", one per declared parameter.
+  std::vector<std::string> parameters = {};
 };
 
 struct CatalogueAxis {

@@ -146,7 +146,8 @@ void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step,
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (cloud.kind[i] == ParticleKind::fluid)
       fluid.push_back(cloud.position[i]);
-  const double area = alpha_shape_area(fluid, config_.policies.alpha_radius * l0);
+  const double area = alpha_shape_area(
+      fluid, std::get<AlphaShapeSurface>(config_.policies.parameters).alpha_radius * l0);
   v["area_drift"] =
       json_number(totals.initial_fluid_area > 0 ? area / totals.initial_fluid_area - 1.0 : NAN);
   // Spray: the fraction of fluid particles with no fluid neighbour within re_n l0, over the rows.

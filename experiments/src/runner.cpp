@@ -175,7 +175,9 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   if (s.from_checkpoint) {
     snapshots.restore(s.snapshot_entries, s.snapshot_hashes);
   } else {
-    loop.initial_area = alpha_shape_area(fluid_positions(cloud), config.policies.alpha_radius * l0);
+    loop.initial_area =
+        alpha_shape_area(fluid_positions(cloud),
+                         std::get<AlphaShapeSurface>(config.policies.parameters).alpha_radius * l0);
     write_row(0.0, 0.0);
     ++loop.next_row;
     due_snapshots(0.0);

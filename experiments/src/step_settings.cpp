@@ -3,9 +3,24 @@
 namespace mpslab {
 namespace {
 
+template <class P, class Tuple>
+constexpr bool configured_in = false;
+template <class P, class... T>
+constexpr bool configured_in<P, std::tuple<T...>> = (std::is_same_v<P, T> || ...);
+
+// The policy of this name, with its parameters as the config set them (PoliciesConfig::parameters
+// holds every parameterised policy; the others have nothing to set).
 template <class Variant>
-Variant choose(std::string_view axis, const std::string& name) {
-  return policy_from_name_or_throw<Variant>(axis, name);
+Variant choose(std::string_view axis, const std::string& name, const PoliciesConfig& p) {
+  Variant chosen = policy_from_name_or_throw<Variant>(axis, name);
+  std::visit(
+      [&](auto& policy) {
+        using P = std::remove_cvref_t<decltype(policy)>;
+        if constexpr (configured_in<P, ParameterisedPolicies>)
+          policy = std::get<P>(p.parameters);
+      },
+      chosen);
+  return chosen;
 }
 
 } // namespace
@@ -14,60 +29,22 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
   const PoliciesConfig& p = c.policies;
   MpsSettings s;
   OperatorPolicies& ops = s.operators;
-  ops.radius = choose<RadiusPolicy>("radius", p.radius);
-  ops.weight = choose<WeightPolicy>("weight", p.weight);
-  ops.gradient = choose<GradientPolicy>("gradient", p.gradient);
-  ops.divergence = choose<DivergencePolicy>("divergence", p.divergence);
-  ops.laplacian = choose<LaplacianPolicy>("laplacian", p.laplacian);
-  ops.free_surface = choose<FreeSurfacePolicy>("free_surface", p.free_surface);
-  std::visit(
-      [&](auto& fs) {
-        using T = std::remove_cvref_t<decltype(fs)>;
-        if constexpr (std::is_same_v<T, NumberDensitySurface>)
-          fs.beta = p.beta;
-        if constexpr (std::is_same_v<T, AreaSurface> || std::is_same_v<T, AreaScaledSurface> ||
-                      std::is_same_v<T, AreaCoveredSurface>)
-          fs.c = p.area_c;
-        if constexpr (std::is_same_v<T, NeighbourCountSurface>)
-          fs.ratio = p.count_ratio;
-        if constexpr (std::is_same_v<T, AlphaShapeSurface>)
-          fs.alpha_radius = p.alpha_radius;
-      },
-      ops.free_surface);
+  ops.radius = choose<RadiusPolicy>("radius", p.radius, p);
+  ops.weight = choose<WeightPolicy>("weight", p.weight, p);
+  ops.gradient = choose<GradientPolicy>("gradient", p.gradient, p);
+  ops.divergence = choose<DivergencePolicy>("divergence", p.divergence, p);
+  ops.laplacian = choose<LaplacianPolicy>("laplacian", p.laplacian, p);
+  ops.free_surface = choose<FreeSurfacePolicy>("free_surface", p.free_surface, p);
   ops.neighbours = NeighbourParams{p.re_n, p.re_lap, c.particles.l0};
-
-  s.constraint = choose<ConstraintPolicy>("constraint", p.constraint);
-  std::visit(
-      [&](auto& k) {
-        using T = std::remove_cvref_t<decltype(k)>;
-        if constexpr (std::is_same_v<T, DensityConstraint>) {
-          k.gamma = p.density_gamma;
-          k.alpha = p.density_compressibility;
-        }
-        if constexpr (std::is_same_v<T, MixedConstraint>) {
-          k.gamma = p.mixed_gamma;
-          k.alpha = p.mixed_compressibility;
-        }
-      },
-      s.constraint);
-  s.collision = choose<CollisionPolicy>("collision", p.collision);
-  if (auto* col = std::get_if<TextbookCollision>(&s.collision)) {
-    col->restitution = p.collision_restitution;
-    col->alpha_c = p.collision_ratio;
-    col->alpha_c_soil = p.collision_soil_ratio;
-    col->alpha_c_wall = p.collision_wall_ratio;
-  }
-  s.ppe_density = choose<PpeDensityPolicy>("ppe_density", p.ppe_density);
-  s.negative_pressure = choose<NegativePressurePolicy>("negative_pressure", p.negative_pressure);
-  s.surface_pressure = choose<SurfacePressurePolicy>("surface_pressure", p.surface_pressure);
-  s.escape = choose<EscapePolicy>("escape", p.escape);
-  s.soil_pressure = choose<SoilPressurePolicy>("soil_pressure", p.soil_pressure);
-  s.soil_boundary = choose<SoilBoundaryPolicy>("soil_boundary", p.soil_boundary);
-  s.shifting = choose<ShiftingPolicy>("shifting", p.shifting);
-  if (auto* shift = std::get_if<FickianShifting>(&s.shifting)) {
-    shift->coefficient = p.shifting_coefficient;
-    shift->max_shift = p.shifting_max;
-  }
+  s.constraint = choose<ConstraintPolicy>("constraint", p.constraint, p);
+  s.collision = choose<CollisionPolicy>("collision", p.collision, p);
+  s.ppe_density = choose<PpeDensityPolicy>("ppe_density", p.ppe_density, p);
+  s.negative_pressure = choose<NegativePressurePolicy>("negative_pressure", p.negative_pressure, p);
+  s.surface_pressure = choose<SurfacePressurePolicy>("surface_pressure", p.surface_pressure, p);
+  s.escape = choose<EscapePolicy>("escape", p.escape, p);
+  s.soil_pressure = choose<SoilPressurePolicy>("soil_pressure", p.soil_pressure, p);
+  s.soil_boundary = choose<SoilBoundaryPolicy>("soil_boundary", p.soil_boundary, p);
+  s.shifting = choose<ShiftingPolicy>("shifting", p.shifting, p);
 
   s.solver.name = c.solver.name;
   s.solver.tolerance = c.solver.tolerance;

@@ -1,9 +1,11 @@
 // Config parsing: every kind of bad input is an error naming the file, line and key, and what was
 // expected.
 #include "experiments/src/config.hpp"
+#include "experiments/src/step_settings.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <string>
 
 using namespace mpslab;
@@ -23,6 +25,14 @@ l0 = 0.01
 [time]
 end = 0.1
 )";
+
+template <class P, class Tuple>
+constexpr bool tuple_holds = false;
+template <class P, class... T>
+constexpr bool tuple_holds<P, std::tuple<T...>> = (std::is_same_v<P, T> || ...);
+template <class P>
+struct in_parameter_tuple
+    : std::bool_constant<!ParameterisedPolicy<P> || tuple_holds<P, ParameterisedPolicies>> {};
 
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
@@ -156,4 +166,54 @@ TEST_CASE("solver.method and solver.preconditioner choose a solver as solver.nam
   const RunConfig again = parse_config(to_toml(by_pair), "case.toml");
   CHECK(again.solver.name == "pcg_block_mic");
   CHECK(to_toml(again) == to_toml(by_pair));
+}
+
+TEST_CASE("policy parameters: one declaration each, read from [policies] into the chosen policy",
+          "[config]") {
+  // Every parameter key of the tuple is a [policies] key, and a shared key is declared alike.
+  std::map<std::string, std::string> declared;
+  std::apply(
+      [&](const auto&... policy) {
+        (for_each_parameter<std::remove_cvref_t<decltype(policy)>>([&](const auto& p) {
+           const std::string d = std::to_string(p.default_value()) + admissible_range(p);
+           const auto [it, inserted] = declared.emplace(std::string(p.key), d);
+           INFO(p.key);
+           CHECK(it->second == d);
+         }),
+         ...);
+      },
+      ParameterisedPolicies{});
+  CHECK(declared.size() == 14);
+  // Every policy of every axis that declares parameters is in the tuple (else its keys would not
+  // be read).
+  auto all_in_tuple = []<class... V>(std::type_identity<V>...) {
+    return (every_alternative_fits<V, in_parameter_tuple> && ...);
+  };
+  CHECK(all_in_tuple(
+      std::type_identity<RadiusPolicy>{}, std::type_identity<WeightPolicy>{},
+      std::type_identity<GradientPolicy>{}, std::type_identity<DivergencePolicy>{},
+      std::type_identity<LaplacianPolicy>{}, std::type_identity<FreeSurfacePolicy>{},
+      std::type_identity<ConstraintPolicy>{}, std::type_identity<CollisionPolicy>{},
+      std::type_identity<PpeDensityPolicy>{}, std::type_identity<NegativePressurePolicy>{},
+      std::type_identity<SurfacePressurePolicy>{}, std::type_identity<EscapePolicy>{},
+      std::type_identity<SoilPressurePolicy>{}, std::type_identity<SoilBoundaryPolicy>{},
+      std::type_identity<ShiftingPolicy>{}));
+  const RunConfig c = parse_config(minimal, "case.toml",
+                                   {"policies.constraint=mixed", "policies.mixed_gamma=0.05",
+                                    "policies.free_surface=area_scaled", "policies.area_c=0.9",
+                                    "policies.collision_wall_ratio=0.8",
+                                    "policies.shifting=fickian", "policies.shifting_max=0.2"});
+  const MpsSettings s = mps_settings(c, 0.0);
+  CHECK(std::get<MixedConstraint>(s.constraint).gamma == 0.05);
+  CHECK(std::get<MixedConstraint>(s.constraint).alpha == MixedConstraint{}.alpha);
+  CHECK(std::get<AreaScaledSurface>(s.operators.free_surface).c == 0.9);
+  CHECK(std::get<TextbookCollision>(s.collision).alpha_c_wall == 0.8);
+  CHECK(std::get<FickianShifting>(s.shifting).max_shift == 0.2);
+  // The declared range is the config's check.
+  CHECK_THAT(error_of(minimal, {"policies.area_c=1.5"}),
+             Catch::Contains("policies.area_c") && Catch::Contains("<= 1"));
+  // resolved.toml writes a shared key once, with the value read.
+  const std::string resolved = to_toml(c);
+  CHECK(resolved.find("area_c = 0.9") != std::string::npos);
+  CHECK(resolved.find("area_c", resolved.find("area_c") + 1) == std::string::npos);
 }
