@@ -1,61 +1,18 @@
 // Whole runs: a valid run folder (VTK XML, CSV, summary), and short regression versions of the
 // water experiments (coarse dam break against Martin & Moyce, coarse hydrostatic tank) for classic
 // and EMPS policies.
-#include "experiments/src/config.hpp"
-#include "experiments/src/runner.hpp"
+#include "run_fixture.hpp"
 
 #include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
-
-#include <omp.h>
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 using namespace mpslab;
+using namespace mpslab::test_runs;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The runs here have a few hundred to a few thousand particles: one OpenMP thread each. ctest runs
-// two tests at once on the 2 cores, and two threads per run would oversubscribe them (measured: the
-// coarse hydrostatic test 149 s instead of about 25 s).
-class OneThread {
-public:
-  OneThread() : before_(omp_get_max_threads()) { omp_set_num_threads(1); }
-  ~OneThread() { omp_set_num_threads(before_); }
-  OneThread(const OneThread&) = delete;
-  OneThread& operator=(const OneThread&) = delete;
-
-private:
-  int before_;
-};
-
-nlohmann::json run(const std::string& name, const std::vector<std::string>& overrides,
-                   const std::string& experiment = "dam_break") {
-  const OneThread one_thread;
-  // "name" is experiments/name/name.toml, "folder/config" is experiments/folder/config.toml
-  const std::string config =
-      std::string(MPSLAB_SOURCE_DIR) + "/experiments/" +
-      (experiment.find('/') == std::string::npos ? experiment + "/" + experiment : experiment) +
-      ".toml";
-  RunConfig c = load_config(config, overrides);
-  c.output.progress = false;
-  const std::string folder = std::string(MPSLAB_BINARY_DIR) + "/test_runs/" + name;
-  fs::remove_all(folder);
-  const RunOutcome outcome = run_simulation(c, folder);
-  INFO(outcome.message);
-  REQUIRE(outcome.exit_code == 0);
-  return nlohmann::json::parse(slurp(fs::path(folder) / "summary.json"));
-}
 
 // dt_max 1e-3 s is stable at l0 = a/10 (the a/40 experiment runs at 1.25e-4,
 // experiments/dam_break/).
@@ -66,11 +23,6 @@ const std::vector<std::string> emps{
     "policies.gradient=directional",    "policies.divergence=directional",
     "policies.laplacian=instantaneous", "policies.free_surface=area",
     "policies.constraint=divergence",   "solver.name=eigen_bicgstab_ilut"};
-
-std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
 
 } // namespace
 
@@ -298,44 +250,4 @@ TEST_CASE("time.alternate_threads times blocks on 1 and on all threads apart", "
   const auto plain =
       run("alternating_off", {"particles.l0=0.01", "time.max_steps=5", "output.snapshot_times=[]"});
   CHECK_FALSE(plain["timing"].contains("alternating"));
-}
-
-TEST_CASE("held soil bodies in still water feel their buoyancy", "[run][regression][force]") {
-  // experiments/force_fidelity/buoyancy.toml, short: 0.8 s, the force averaged over the last half.
-  // The full runs (3 s, reports/force_fidelity/buoyancy.md) hold the ratio to a few per cent; in
-  // 0.4 s the per-step noise of the pressure leaves about 10 %. A group whose member-member
-  // gradient pairs were dropped would get 4-10 % of its buoyancy (internal_pairs.py).
-  const std::vector<std::string> group{"soil.model=groups", "soil.density=3500"};
-  for (const auto& [name, overrides] :
-       {std::pair<std::string, std::vector<std::string>>{"grain", {}}, {"group", group}}) {
-    const auto s = run("buoyancy_" + name, std::vector<std::string>{"time.end=0.8"} + overrides,
-                       "force_fidelity/buoyancy");
-    const auto& v = s["validation"];
-    WARN(name << " at mid-depth in EMPS water: force / (rho g V) " << v["soil_vertical_force_ratio"]
-              << " +- " << v["soil_vertical_force_ratio_stderr"]);
-    CHECK(s["soil"]["fixed"] == true);
-    CHECK(s["soil"]["centroid_travel_m"].get<double>() == 0.0);
-    CHECK(v["soil_vertical_force_ratio"].get<double>() == Approx(1.0).margin(0.2));
-  }
-}
-
-TEST_CASE("a held pile of rigid groups in EMPS water feels its buoyancy under pore_head",
-          "[run][regression][force]") {
-  // The pile of reports/force_fidelity/buoyancy.md, short: 9 groups (rows 4-3-2) resting on the
-  // floor, 0.8 s. Under pore_pressure the water pushes this pile down (about -2.5 times its
-  // buoyancy): members and pore water inside the pile are taken for free surface and the floor
-  // under it has no hydrostatic condition (soil_pressure.hpp). Under pore_head it feels 0.91 of it;
-  // without the piezometric head of the floor and soil rows 0.79, with pore water that can be free
-  // surface -0.89.
-  const auto s = run("pile_pore_head",
-                     {"time.end=0.8", "policies.soil_pressure=pore_head", "soil.model=groups",
-                      "soil.density=3500", "soil.rows=[4,3,2]", "soil.base_y=0",
-                      "geometry.tank_width=0.3", "geometry.column_width=0.3", "soil.centre_x=0.15"},
-                     "force_fidelity/buoyancy");
-  const auto& v = s["validation"];
-  WARN("pile of 9 groups, pore_head: force / (rho g V) " << v["soil_vertical_force_ratio"] << " +- "
-                                                         << v["soil_vertical_force_ratio_stderr"]);
-  CHECK(s["soil"]["fixed"] == true);
-  CHECK(s["soil"]["displaced_volume_m2"].get<double>() == Approx(9 * 19 * 0.005 * 0.005));
-  CHECK(v["soil_vertical_force_ratio"].get<double>() == Approx(1.0).margin(0.15));
 }
