@@ -13,10 +13,10 @@
 // e_i = L_i^2 up to one constant per connected component), a row is "large" when e_i > 2 e_min of
 // its component (a particle more than sqrt 2 times the smallest); each connected cluster of large
 // rows (in the graph of S) with its neighbour rows (a neighbour taken by two clusters goes to the
-// one of the lower large row) is the support of one column. Why: the seed's dry pile of
-// 30 grains of 5 l0 and the wall rows under it form a region that is only weakly tied to the
-// Dirichlet rows; its near-constant mode is the one outlier eigenvalue of M^{-1} S (0.12 among the
-// water's spectrum [0.067, 3.42] on a dumped step) that MIC(0) misses and that cost 3 of 33
+// one of the lower large row) is the support of one column. Why: the seed-comparison case's dry
+// pile of 30 grains of 5 l0 and the wall rows under it form a region that is only weakly tied to
+// the Dirichlet rows; its near-constant mode is the one outlier eigenvalue of M^{-1} S (0.12 among
+// the water's spectrum [0.067, 3.42] on a dumped step) that MIC(0) misses and that cost 3 of 33
 // iterations; that mode is about this indicator. A matrix without large rows (every uniform cloud)
 // has K = 0 and the CG is unchanged. At most max_vectors columns: more clusters share columns
 // (cluster c in column c K / clusters), still a valid deflation space. Set-up O(nnz + K^3), each

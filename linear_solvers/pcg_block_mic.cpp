@@ -25,8 +25,9 @@
 // (nnz values and indices); a matrix declared symmetric runs exactly as in pcg_block_mic, and a
 // general matrix with no such scaling is refused. Where e has rows of particles more than sqrt 2
 // times the smallest, the CG is deflated by the indicator of each cluster of them and its neighbour
-// rows (cluster_deflation.hpp: the seed's dry pile of grains is a weakly grounded region whose
-// near-constant mode MIC misses); a matrix without such rows runs as before, bit for bit.
+// rows (cluster_deflation.hpp: the seed-comparison case's dry pile of grains is a weakly grounded
+// region whose near-constant mode MIC misses); a matrix without such rows runs as before, bit for
+// bit.
 #include "linear_solvers/backends.hpp"
 #include "linear_solvers/block_incomplete_cholesky.hpp"
 #include "linear_solvers/cluster_deflation.hpp"

@@ -7,7 +7,8 @@
 //   restitution of the clipped (no-tension) model is e (Schwager & Poeschel 2007). dt_dem <=
 //   dt_fraction * t_c,  t_c = pi sqrt(m*_min / k_n) of the stiffest possible contact.
 //
-// Defaults are docs/method.md's choices (the seed gives none); the run config sets them in the
+// Defaults are docs/method.md's choices (Toyota & Kobayashi give none); the run config sets them in
+// the
 // `[dem]` table.
 #pragma once
 

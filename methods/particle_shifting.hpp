@@ -13,8 +13,8 @@
 // Measured (hydrostatic tank and seed comparison), A = 0.01: it does not cure the still-water
 // instability of the divergence source (fluid kinetic energy 8.0e-3 J/m at 0.2 s against 4.3e-3
 // without): the growing mode is rows sliding against each other (u alternating row by row, long in
-// x), which leaves C unchanged to first order. On the seed's non-uniform model (5 seeds) the
-// front-impact failure came at 0.094-0.232 s against 0.104-0.128 s without. Off by default; an
+// x), which leaves C unchanged to first order. On the seed comparison's non-uniform model (5 seeds)
+// the front-impact failure came at 0.094-0.232 s against 0.104-0.128 s without. Off by default; an
 // ablation axis.
 #pragma once
 

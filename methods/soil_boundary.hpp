@@ -1,6 +1,6 @@
 // How a soil particle on the free surface (a dry or partly wetted grain: area test below its
-// reference) bounds its fluid neighbours (docs/method.md sections 3.5 and 5; the seed is silent,
-// the choice is made here after the front-impact failures of the seed comparison):
+// reference) bounds its fluid neighbours (docs/method.md sections 3.5 and 5; Toyota & Kobayashi are
+// silent, the choice is made here after the front-impact failures of the seed comparison):
 //
 //   dirichlet (default): it is a p = 0 node like any surface particle. A fluid particle i running
 //   at a grain

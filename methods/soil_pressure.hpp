@@ -1,5 +1,6 @@
 // How soil particles enter the pressure Poisson equation (docs/method.md sections 3.5 and 5; a
-// choice the seed leaves open, made here after the dry-pile failures of the seed comparison):
+// choice Toyota & Kobayashi leave open, made here after the dry-pile failures of the seed
+// comparison):
 //
 //   pore_pressure (default): the PPE carries the pore-water pressure only; the soil skeleton's
 //     weight and its contact (effective) stresses belong to DEM. A soil particle's velocity in the

@@ -1,5 +1,5 @@
-// Covered-area free-surface test (a variant of the seed's area test, area_surface.hpp, made here
-// for particles of different sizes):
+// Covered-area free-surface test (a variant of Toyota & Kobayashi's area test, area_surface.hpp,
+// made here for particles of different sizes):
 //   A_i = sum_{j!=i} A_ij < c' V0_i,   c' = 0.97,
 //   A_ij = V_j w(r_ij, R_ij)                                        if L_j <= 1.5 l0,
 //   A_ij = (V_j / K_j) sum_{s=1..K_j} w(|r_ij + a_s l0|, R_i(l0))   otherwise,
@@ -7,8 +7,8 @@
 // |a_s| < (L_j + l0) / (2 l0) (the lattice points its reference arrangement removes: 25 for
 // L_j = 5 l0), and R_i(l0) the radius at which i sees a lattice point
 // (ReferenceValues::lattice_point_radius). A large neighbour then counts as the fluid that would
-// fill its disc, measured from i like the reference V0_i. In the seed's form one grain of 5 l0
-// adds 25 l0^2 w(r, R_ij) with R_ij = 6.3 l0 (fluid-grain) or 10.5 l0 (grain-grain): a front
+// fill its disc, measured from i like the reference V0_i. In Toyota & Kobayashi's form one grain of
+// 5 l0 adds 25 l0^2 w(r, R_ij) with R_ij = 6.3 l0 (fluid-grain) or 10.5 l0 (grain-grain): a front
 // particle facing a grain across an air gap, and every grain of a dry pile, read as interior (the
 // seed case measured: all 30 dry grains interior, PPE pressures of -36 to +25 kPa in a dry pile).
 #pragma once

@@ -1,4 +1,4 @@
-// The seed's literal EMPS free-surface test (Toyota & Kobayashi, seed Table 1), with the
+// Toyota & Kobayashi's literal EMPS free-surface test (Toyota & Kobayashi, Table 1), with the
 // size-scaled weight:
 //   sum_{j!=i} V_j w_ij < c' V0_i,   w_ij = s(L_i, L_j) w(r_ij, R_ij),   c' = 0.97,
 // V0_i the same sum on the reference arrangement. Kept as a variant to report against the default
@@ -20,7 +20,8 @@ namespace mpslab {
 struct AreaScaledSurface {
   static constexpr std::string_view name = "area_scaled";
   static constexpr std::string_view description =
-      "sum V_j w_ij < c' V0_i with the size-scaled weight (seed's literal form), c' = 0.97";
+      "sum V_j w_ij < c' V0_i with the size-scaled weight (Toyota & Kobayashi's literal form), c' "
+      "= 0.97";
   double c = 0.97;
   static constexpr auto parameters() {
     return std::array{PolicyParameter<AreaScaledSurface>{

@@ -1,6 +1,6 @@
-// EMPS free-surface test (Toyota & Kobayashi, seed Table 1; docs/method.md section 2, default
+// EMPS free-surface test (Toyota & Kobayashi, Table 1; docs/method.md section 2, default
 // form):
-//   sum_{j!=i} V_j w(r_ij, R_ij) < c' V0_i,   c' = 0.97 (a choice; the seed gives none),
+//   sum_{j!=i} V_j w(r_ij, R_ij) < c' V0_i,   c' = 0.97 (a choice; Toyota & Kobayashi give none),
 // V_j = L_j^d the particle volume (area in 2D), w the unscaled weight at re_n, V0_i the same sum on
 // the reference arrangement. The weight is unscaled because V_j already carries the size: with the
 // L_j/L_i factor as well, one grain outweighs a whole fluid neighbourhood (area_scaled_surface.hpp

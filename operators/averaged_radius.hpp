@@ -1,4 +1,4 @@
-// EMPS radius (Toyota & Kobayashi, seed Table 1): the pair radius averages the two diameters,
+// EMPS radius (Toyota & Kobayashi, Table 1): the pair radius averages the two diameters,
 //   R_ij = re / 2 * (L_i + L_j),
 // so a large grain reaches as far as its size and R_ij = R_ji.
 #pragma once
@@ -9,7 +9,8 @@ namespace mpslab {
 
 struct AveragedRadius {
   static constexpr std::string_view name = "averaged";
-  static constexpr std::string_view description = "R_ij = re/2 (L_i + L_j) (EMPS, seed Table 1)";
+  static constexpr std::string_view description =
+      "R_ij = re/2 (L_i + L_j) (EMPS, Toyota & Kobayashi Table 1)";
   // The pair radius alone keeps the PPE matrix symmetric (docs/method.md section 2).
   static constexpr bool keeps_ppe_symmetric = false;
   static double radius(double re, double L_i, double L_j, double /*l0*/) {

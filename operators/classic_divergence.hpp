@@ -1,4 +1,4 @@
-// Classic MPS divergence (Koshizuka & Oka 1996; seed Table 1, "classic MPS" column):
+// Classic MPS divergence (Koshizuka & Oka 1996; Toyota & Kobayashi Table 1, "classic MPS" column):
 //   div u_i = (d / n0_i) sum_{j!=i} (u_ij . r_ij) w_ij / r_ij^2,
 //   u_ij = u_j - u_i,  r_ij = r_j - r_i.
 #pragma once

@@ -1,4 +1,4 @@
-// EMPS directional divergence (Toyota & Kobayashi, seed Table 1):
+// EMPS directional divergence (Toyota & Kobayashi, Table 1):
 //   div u_i = sum_{j!=i} sum_k u_{k,ij} r_{k,ij} w_ij / (n_{k,i} r_ij^2),
 //   n_{k,i} = sum_j (r_{k,ij}^2 / r_ij^2) w_ij  (instantaneous directional number density).
 // Each direction is normalised by its own neighbourhood, so u_k = a x_k gives exactly a on any
@@ -19,7 +19,7 @@ namespace mpslab {
 struct DirectionalDivergence {
   static constexpr std::string_view name = "directional";
   static constexpr std::string_view description =
-      "sum_j sum_k u_k,ij r_k,ij w_ij / (n_k,i r_ij^2) (EMPS, seed Table 1)";
+      "sum_j sum_k u_k,ij r_k,ij w_ij / (n_k,i r_ij^2) (EMPS, Toyota & Kobayashi Table 1)";
 
   template <int D>
   double at(std::size_t i, NeighbourRange<D> pairs, std::span<const Vec<D>> u,

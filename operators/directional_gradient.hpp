@@ -1,5 +1,6 @@
-// EMPS directional pressure gradient (docs/method.md section 2, a choice: the seed's directional
-// normalisation of the divergence, Toyota & Kobayashi Table 1, carried over to the gradient):
+// EMPS directional pressure gradient (docs/method.md section 2, a choice: Toyota & Kobayashi's
+// directional normalisation of the divergence, Toyota & Kobayashi Table 1, carried over to the
+// gradient):
 //   d p / d x_k |_i = sum_{j!=i} (p_j - p^_i) r_{k,ij} w_ij / (n_{k,i} r_ij^2),
 //   n_{k,i} = sum_j (r_{k,ij}^2 / r_ij^2) w_ij  (instantaneous directional number density),
 // p^_i the neighbourhood minimum as in the classic gradient. On a perfect lattice n_{k,i} = n0 / d,

@@ -6,7 +6,8 @@
 //   lambda0_i   = sum r_ij^2 s w(r_ij, R_lap) / n0_lap_i          at re_lap
 //   N0_i        = #{ j : r_ij < R_n(i, j) }                       neighbour count at re_n
 //   V0_i        = sum V_j w(r_ij, R_n(i, j))                      area test (unscaled weight)
-//   V0_scaled_i = sum V_j s(L_i, L_j) w(r_ij, R_n(i, j))          area_scaled test (seed's form)
+//   V0_scaled_i = sum V_j s(L_i, L_j) w(r_ij, R_n(i, j))          area_scaled test (Toyota &
+//   Kobayashi's form)
 // with the same radius policy R and weight scaling s as the neighbour list, and V_j = L_j^d.
 //
 // The reference arrangement: a square (cubic) lattice of spacing l0 (= NeighbourParams::l0), axes

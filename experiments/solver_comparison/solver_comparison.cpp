@@ -57,7 +57,7 @@ using namespace mpslab;
 
 namespace {
 
-constexpr double l0 = 0.005;       // m, the seed's fluid particle diameter
+constexpr double l0 = 0.005;       // m, the fluid particle diameter of Toyota & Kobayashi's case
 constexpr double re_lap = 3.1;     // Laplacian radius in l0
 constexpr double density = 1000.0; // kg/m3
 constexpr double dt = 1e-3;        // s

@@ -1,7 +1,7 @@
-// The MPS-DEM coupling of a run (seed eqs. 1-2; docs/method.md sections 3.5, 4-6): the MPS step
-// hands each soil particle its hydrodynamic acceleration, the soil integrator (DEM contacts + rigid
-// groups) alone moves the soil. Before the release the dry pile settles with DEM alone; per-body
-// records go to soil.csv.
+// The MPS-DEM coupling of a run (Toyota & Kobayashi, eqs. 1-2; docs/method.md sections 3.5, 4-6):
+// the MPS step hands each soil particle its hydrodynamic acceleration, the soil integrator (DEM
+// contacts + rigid groups) alone moves the soil. Before the release the dry pile settles with DEM
+// alone; per-body records go to soil.csv.
 #pragma once
 
 #include "experiments/src/config.hpp"

@@ -72,7 +72,7 @@ TEST_CASE("the water column starts at (l0/2, l0/2) on a square lattice", "[scena
   CHECK(cloud.position.front().y() == Approx(0.0025));
 }
 
-TEST_CASE("the seed's pile: 30 grains or 30 groups of 19, no overlaps", "[scenario]") {
+TEST_CASE("Toyota & Kobayashi's pile: 30 grains or 30 groups of 19, no overlaps", "[scenario]") {
   const ParticleCloud<2> grains = build_scenario(seed_like("grains"));
   CHECK(grains.count(ParticleKind::soil) == 30);
   CHECK(min_gap(grains, ParticleKind::soil, ParticleKind::soil) >= 0.0);

@@ -1,5 +1,5 @@
 // A synthetic EMPS-like pressure system with a dry pile of large grains (the situation of the
-// seed's non-uniform model just after the release), deterministic for a given seed (GSL
+// seed comparison's non-uniform model just after the release), deterministic for a given seed (GSL
 // mt19937): a water column of unit particles (jittered lattice, its top and right rows Dirichlet, p
 // = 0), a floor and side walls three layers thick (unknowns where they have a water or grain
 // neighbour, else dummies that drop out), and on the floor beside the column a dry pyramid of

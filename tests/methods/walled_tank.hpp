@@ -30,8 +30,8 @@ inline ParticleCloud<2> walled_tank_with_soil_particle(double l0, int rows, int 
   return cloud;
 }
 
-// The seed's EMPS operators (averaged radius, length-ratio weight, directional gradient and
-// divergence, area surface, divergence constraint) with the given Laplacian and solver at
+// Toyota & Kobayashi's EMPS operators (averaged radius, length-ratio weight, directional gradient
+// and divergence, area surface, divergence constraint) with the given Laplacian and solver at
 // tolerance 1e-11, for the tank above with walls 14 l0 high.
 inline MpsSettings emps_tank_settings(double l0, const LaplacianPolicy& laplacian,
                                       const std::string& solver) {

@@ -1,7 +1,7 @@
-// The covered-area free-surface test (operators/area_covered_surface.hpp) against the seed's area
-// test on the three arrangements that broke the seed case: a grain inside water (neither
-// may flag the grain's fluid neighbours), fluid facing a dry grain across an air gap (the facing
-// column is surface), and a dry pile of grains (its top grain is surface).
+// The covered-area free-surface test (operators/area_covered_surface.hpp) against Toyota &
+// Kobayashi's area test on the three arrangements that broke the seed case: a grain inside water
+// (neither may flag the grain's fluid neighbours), fluid facing a dry grain across an air gap (the
+// facing column is surface), and a dry pile of grains (its top grain is surface).
 #include "operator_fixtures.hpp"
 
 #include "operators/free_surface.hpp"
@@ -97,8 +97,8 @@ TEST_CASE("fluid facing a dry grain across an air gap: the facing column is surf
   }
   REQUIRE(facing == 4);
   CHECK(covered_flags == facing);
-  // The seed's form counts the whole grain at the fluid-grain radius 6.3 l0: the column reads
-  // interior (the reason for the covered variant).
+  // Toyota & Kobayashi's form counts the whole grain at the fluid-grain radius 6.3 l0: the column
+  // reads interior (the reason for the covered variant).
   CHECK(seed_flags == 0);
 }
 
