@@ -9,13 +9,21 @@
 //   two busy loops beside: passive 3.3, GOMP_SPINCOUNT=1000 3.6, GOMP_SPINCOUNT=10000 5.4
 // so a short spin (1,000) is as fast as spinning on an idle machine and close to sleeping on a busy
 // one. libgomp reads the variables when it is loaded, before main, so the process sets
-// GOMP_SPINCOUNT and executes itself again once.
+// GOMP_SPINCOUNT and executes itself again once, and says so: summary.json's `openmp_wait` names
+// the wait policy of the run and who chose it (openmp_wait_policy()). Setting OMP_WAIT_POLICY or
+// GOMP_SPINCOUNT yourself chooses and skips the re-execution.
 #pragma once
+
+#include <string>
 
 namespace mpslab {
 
 // Sets GOMP_SPINCOUNT=1000 and re-executes /proc/self/exe with argv when neither OMP_WAIT_POLICY
 // nor GOMP_SPINCOUNT is set; returns (doing nothing) otherwise or when the re-execution fails.
 void prefer_short_openmp_spin(char** argv);
+
+// "GOMP_SPINCOUNT=1000 (set by mpslab)", "OMP_WAIT_POLICY=passive (from the environment)", ...: the
+// wait policy this process runs with.
+std::string openmp_wait_policy();
 
 } // namespace mpslab

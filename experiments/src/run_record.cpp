@@ -4,6 +4,7 @@
 #include "experiments/src/dam_break_validation.hpp"
 #include "experiments/src/json_text.hpp"
 #include "experiments/src/metrics.hpp"
+#include "experiments/src/openmp_wait.hpp"
 #include "experiments/src/output_files.hpp"
 #include "experiments/src/soil_coupling.hpp"
 #include "experiments/src/soil_settling.hpp"
@@ -37,7 +38,8 @@ RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) :
   summary_["build"] = {{"version", b.version},
                        {"git_revision", b.git_revision},
                        {"compiler", b.compiler},
-                       {"build_type", b.build_type}};
+                       {"build_type", b.build_type},
+                       {"openmp_wait", openmp_wait_policy()}};
   const auto& p = config.policies;
   summary_["policies"] = {{"radius", p.radius},
                           {"weight", p.weight},
