@@ -46,6 +46,7 @@ struct MpsSettings {
   NegativePressurePolicy negative_pressure = ClampNegativePressure{};
   SurfacePressurePolicy surface_pressure = ParticleSurfacePressure{};
   EscapePolicy escape = RemoveEscaped{};
+  WallPenetrationPolicy wall_penetration = WallPenetrationFault{};
   SoilPressurePolicy soil_pressure = PorePressureSoil{};
   SoilBoundaryPolicy soil_boundary = DirichletSoilBoundary{};
   ShiftingPolicy shifting = NoShifting{};

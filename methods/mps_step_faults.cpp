@@ -49,6 +49,13 @@ std::size_t MpsStep::remove_escaped(ParticleCloud<2>& cloud, long step, double t
     return over_wall || x.x() < -outer || x.x() > t.width + outer || x.y() < -outer ||
            x.y() > t.height + t.margin;
   };
+  // Under wall_penetration = reflect a fluid particle past the first wall row is put back first.
+  std::visit(
+      [&](const auto& policy) {
+        if constexpr (std::remove_cvref_t<decltype(policy)>::reflects)
+          policy.apply(cloud, t.width, t.height, t.wall_thickness, l0);
+      },
+      settings_.wall_penetration);
   // The first fluid particle in a wall or outside (a parallel scan; usually there is none).
   const std::size_t first = first_particle(cloud.size(), [&](std::size_t i) {
     return cloud.kind[i] == ParticleKind::fluid &&

@@ -1,7 +1,7 @@
 // The MPS step's own policy axes (docs/method.md section 3), one std::variant each, chosen by name
 // like the operator axes (operators/policies.hpp): constraint, collision, density in the PPE,
 // negative pressure, where the surface holds p = 0, escaped particles, how soil enters the PPE, how
-// a surface grain bounds the fluid, particle shifting.
+// a surface grain bounds the fluid, particle shifting, fluid that passes a wall's first row.
 #pragma once
 
 #include "methods/collision.hpp"
@@ -13,6 +13,7 @@
 #include "methods/soil_boundary.hpp"
 #include "methods/soil_pressure.hpp"
 #include "methods/surface_pressure.hpp"
+#include "methods/wall_penetration.hpp"
 
 #include <string_view>
 #include <variant>
@@ -53,5 +54,6 @@ using EscapePolicy = std::variant<RemoveEscaped, EscapeIsError>;
 using SoilPressurePolicy = std::variant<PorePressureSoil, PoreHeadSoil, MixtureSoil>;
 using SoilBoundaryPolicy = std::variant<DirichletSoilBoundary, SolidFaceSoilBoundary>;
 using ShiftingPolicy = std::variant<NoShifting, FickianShifting>;
+using WallPenetrationPolicy = std::variant<WallPenetrationFault, WallReflection>;
 
 } // namespace mpslab

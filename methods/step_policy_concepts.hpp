@@ -10,7 +10,8 @@
 //   escape             fault;
 //   soil_pressure      pore, head_form;
 //   soil_boundary      solid_face;
-//   shifting           active, and apply(cloud, list, ref, surface, l0) when active.
+//   shifting           active, and apply(cloud, list, ref, surface, l0) when active;
+//   wall_penetration   reflects, and apply(cloud, width, height, wall_thickness, l0) when it does.
 #pragma once
 
 #include "methods/step_policies.hpp"
@@ -84,6 +85,13 @@ concept ShiftingPolicyType = NamedPolicy<P> && requires {
                             double l0) { p.apply(cloud, list, ref, surface, l0); });
 
 template <class P>
+concept WallPenetrationPolicyType = NamedPolicy<P> && requires {
+  { P::reflects } -> std::convertible_to<bool>;
+} &&(!P::reflects || requires(const P& p, ParticleCloud<2>& cloud, double x) {
+  { p.apply(cloud, x, x, x, x) } -> std::convertible_to<std::size_t>;
+});
+
+template <class P>
 struct fits_constraint : std::bool_constant<ConstraintPolicyType<P>> {};
 template <class P>
 struct fits_collision : std::bool_constant<CollisionPolicyType<P>> {};
@@ -101,6 +109,8 @@ template <class P>
 struct fits_soil_boundary : std::bool_constant<SoilBoundaryPolicyType<P>> {};
 template <class P>
 struct fits_shifting : std::bool_constant<ShiftingPolicyType<P>> {};
+template <class P>
+struct fits_wall_penetration : std::bool_constant<WallPenetrationPolicyType<P>> {};
 
 static_assert(every_alternative_fits<ConstraintPolicy, fits_constraint>);
 static_assert(every_alternative_fits<CollisionPolicy, fits_collision>);
@@ -111,5 +121,6 @@ static_assert(every_alternative_fits<EscapePolicy, fits_escape>);
 static_assert(every_alternative_fits<SoilPressurePolicy, fits_soil_pressure>);
 static_assert(every_alternative_fits<SoilBoundaryPolicy, fits_soil_boundary>);
 static_assert(every_alternative_fits<ShiftingPolicy, fits_shifting>);
+static_assert(every_alternative_fits<WallPenetrationPolicy, fits_wall_penetration>);
 
 } // namespace mpslab

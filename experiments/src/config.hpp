@@ -20,7 +20,7 @@ namespace mpslab {
 using ParameterisedPolicies =
     std::tuple<NumberDensitySurface, AreaSurface, AreaScaledSurface, AreaCoveredSurface,
                NeighbourCountSurface, AlphaShapeSurface, DensityConstraint, MixedConstraint,
-               TextbookCollision, FickianShifting>;
+               TextbookCollision, FickianShifting, WallReflection>;
 
 struct GeometryConfig {
   double tank_width = 0.6;
@@ -87,6 +87,7 @@ struct PoliciesConfig {
   std::string soil_boundary = "dirichlet";
   std::string shifting = "off";
   std::string escape = "remove";
+  std::string wall_penetration = "fault";
   double re_n = 2.1;
   double re_lap = 3.1;
   // The parameters of every policy that has some, each policy's own parameters() keys of the

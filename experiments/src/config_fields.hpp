@@ -107,6 +107,7 @@ void visit_fields(PoliciesConfig& s, Visitor&& v) {
   v("soil_boundary", s.soil_boundary, one_of(policy_names("soil_boundary")));
   v("shifting", s.shifting, one_of(policy_names("shifting")));
   v("escape", s.escape, one_of(policy_names("escape")));
+  v("wall_penetration", s.wall_penetration, one_of(policy_names("wall_penetration")));
   v("re_n", s.re_n, between(1.0, 10.0));
   v("re_lap", s.re_lap, between(1.0, 10.0));
   // Each policy's declared parameters; a key shared by two policies (area_c) is visited once per

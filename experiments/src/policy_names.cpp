@@ -55,6 +55,7 @@ std::vector<CatalogueAxis> policy_catalogue() {
   axes.push_back(axis_of<SoilBoundaryPolicy>("soil_boundary"));
   axes.push_back(axis_of<ShiftingPolicy>("shifting"));
   axes.push_back(axis_of<EscapePolicy>("escape"));
+  axes.push_back(axis_of<WallPenetrationPolicy>("wall_penetration"));
   CatalogueAxis solvers{"solver", {}};
   for (const auto& info : linear_solver_list())
     solvers.entries.push_back(

@@ -55,6 +55,7 @@ RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) :
                           {"soil_pressure", p.soil_pressure},
                           {"soil_boundary", p.soil_boundary},
                           {"shifting", p.shifting},
+                          {"wall_penetration", p.wall_penetration},
                           {"re_n", p.re_n},
                           {"re_lap", p.re_lap}};
 }

@@ -45,6 +45,7 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
   s.soil_pressure = choose<SoilPressurePolicy>("soil_pressure", p.soil_pressure, p);
   s.soil_boundary = choose<SoilBoundaryPolicy>("soil_boundary", p.soil_boundary, p);
   s.shifting = choose<ShiftingPolicy>("shifting", p.shifting, p);
+  s.wall_penetration = choose<WallPenetrationPolicy>("wall_penetration", p.wall_penetration, p);
 
   s.solver.name = c.solver.name;
   s.solver.tolerance = c.solver.tolerance;

@@ -183,7 +183,7 @@ TEST_CASE("policy parameters: one declaration each, read from [policies] into th
          ...);
       },
       ParameterisedPolicies{});
-  CHECK(declared.size() == 14);
+  CHECK(declared.size() == 15);
   // Every policy of every axis that declares parameters is in the tuple (else its keys would not
   // be read).
   auto all_in_tuple = []<class... V>(std::type_identity<V>...) {
@@ -197,7 +197,7 @@ TEST_CASE("policy parameters: one declaration each, read from [policies] into th
       std::type_identity<PpeDensityPolicy>{}, std::type_identity<NegativePressurePolicy>{},
       std::type_identity<SurfacePressurePolicy>{}, std::type_identity<EscapePolicy>{},
       std::type_identity<SoilPressurePolicy>{}, std::type_identity<SoilBoundaryPolicy>{},
-      std::type_identity<ShiftingPolicy>{}));
+      std::type_identity<ShiftingPolicy>{}, std::type_identity<WallPenetrationPolicy>{}));
   const RunConfig c = parse_config(minimal, "case.toml",
                                    {"policies.constraint=mixed", "policies.mixed_gamma=0.05",
                                     "policies.free_surface=area_scaled", "policies.area_c=0.9",

@@ -120,3 +120,28 @@ TEMPLATE_LIST_TEST_CASE("soil boundary: registered by name", "[step_policies]",
                         policy_types_t<SoilBoundaryPolicy>) {
   check_registered<SoilBoundaryPolicy, TestType>();
 }
+
+TEMPLATE_LIST_TEST_CASE("wall penetration: only a fluid centre past a wall's first row is moved",
+                        "[step_policies]", policy_types_t<WallPenetrationPolicy>) {
+  check_registered<WallPenetrationPolicy, TestType>();
+  if constexpr (TestType::reflects) {
+    // Tank 0.2 x 0.2 m, walls 3 l0 thick; the first row's centre lines at x = -l0/2, 0.2 + l0/2,
+    // y = -l0/2.
+    ParticleCloud<2> cloud;
+    cloud.add(ParticleKind::fluid, l0, 1000.0, Vec<2>(0.1, -0.7 * l0), Vec<2>(0.3, -2.0));
+    cloud.add(ParticleKind::fluid, l0, 1000.0, Vec<2>(0.2 + 0.9 * l0, 0.1), Vec<2>(1.0, 0.0));
+    cloud.add(ParticleKind::fluid, l0, 1000.0, Vec<2>(0.1, 0.1), Vec<2>(0.0, -1.0));  // inside
+    cloud.add(ParticleKind::fluid, l0, 1000.0, Vec<2>(-0.05, 0.1), Vec<2>(0.0, 0.0)); // outside
+    cloud.add(ParticleKind::wall, l0, 1000.0, Vec<2>(-0.5 * l0, -0.5 * l0));
+    const TestType policy{};
+    CHECK(policy.apply(cloud, 0.2, 0.2, 3 * l0, l0) == 2);
+    CHECK(cloud.position[0].y() == Approx(-0.3 * l0)); // mirrored across y = -l0/2
+    CHECK(cloud.velocity[0].x() == 0.3);               // tangential kept
+    CHECK(cloud.velocity[0].y() == Approx(2.0 * policy.restitution));
+    CHECK(cloud.position[1].x() == Approx(0.2 + 0.1 * l0));
+    CHECK(cloud.velocity[1].x() == Approx(-policy.restitution));
+    CHECK(cloud.position[2] == Vec<2>(0.1, 0.1));
+    CHECK(cloud.position[3] == Vec<2>(-0.05, 0.1)); // beyond the wall: left to the escape rule
+    CHECK(cloud.position[4] == Vec<2>(-0.5 * l0, -0.5 * l0)); // walls never move
+  }
+}
