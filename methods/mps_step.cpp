@@ -179,7 +179,7 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
     }
   });
   check_finite(cloud, step, time);
-  report.escaped = remove_escaped(cloud, step, time);
+  report.escaped = remove_escaped(cloud, step, time, report.wall_reflections);
   return report;
 }
 

@@ -86,8 +86,9 @@ struct StepReport {
   std::size_t surface = 0;
   std::size_t collisions = 0;
   std::size_t escaped = 0;
-  std::size_t neighbour_pairs = 0; // stored (i, j) pairs of the list after the last update
-  bool neighbour_rebuilt = false;  // the neighbour list was searched again in this step
+  std::size_t wall_reflections = 0; // fluid particles put back by wall_penetration = reflect
+  std::size_t neighbour_pairs = 0;  // stored (i, j) pairs of the list after the last update
+  bool neighbour_rebuilt = false;   // the neighbour list was searched again in this step
 };
 
 struct PhaseTimes {
@@ -137,7 +138,8 @@ private:
   // Refreshes the neighbour list at the current positions, or searches again when a particle moved
   // more than half the skin since the last search; returns true after a search.
   bool update_neighbours(const ParticleCloud<2>& cloud);
-  std::size_t remove_escaped(ParticleCloud<2>& cloud, long step, double time);
+  std::size_t remove_escaped(ParticleCloud<2>& cloud, long step, double time,
+                             std::size_t& reflected);
   void check_finite(const ParticleCloud<2>& cloud, long step, double time) const;
 
   MpsSettings settings_;

@@ -26,7 +26,8 @@ void MpsStep::check_finite(const ParticleCloud<2>& cloud, long step, double time
   }
 }
 
-std::size_t MpsStep::remove_escaped(ParticleCloud<2>& cloud, long step, double time) {
+std::size_t MpsStep::remove_escaped(ParticleCloud<2>& cloud, long step, double time,
+                                    std::size_t& reflected) {
   const TankBounds& t = settings_.tank;
   const double outer = t.wall_thickness + t.margin;
   const double l0 = settings_.operators.neighbours.l0;
@@ -50,10 +51,11 @@ std::size_t MpsStep::remove_escaped(ParticleCloud<2>& cloud, long step, double t
            x.y() > t.height + t.margin;
   };
   // Under wall_penetration = reflect a fluid particle past the first wall row is put back first.
+  reflected = 0;
   std::visit(
       [&](const auto& policy) {
         if constexpr (std::remove_cvref_t<decltype(policy)>::reflects)
-          policy.apply(cloud, t.width, t.height, t.wall_thickness, l0);
+          reflected = policy.apply(cloud, t.width, t.height, t.wall_thickness, l0);
       },
       settings_.wall_penetration);
   // The first fluid particle in a wall or outside (a parallel scan; usually there is none).

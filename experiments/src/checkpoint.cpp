@@ -16,7 +16,7 @@ constexpr std::uint64_t magic = 0x4b43424c5350534dULL; // "MSPSLBCK"
 // 2: the run record keeps the neighbour pairs; 3: the payload's size and checksum, and the hash of
 // the resolved config, in the header; 4: the hashes of the time series, soil.csv and snapshots
 // written so far.
-constexpr std::uint32_t version = 4;
+constexpr std::uint32_t version = 5;
 
 // magic, version, payload size, payload checksum, config hash.
 constexpr std::size_t header_size = 8 + 4 + 8 + 8 + 8;

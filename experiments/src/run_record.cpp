@@ -94,6 +94,7 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
   summary_["steps"] = t.steps;
   summary_["simulated_time"] = t.simulated_time;
   summary_["escaped"] = t.escaped;
+  summary_["wall_reflections"] = t.wall_reflections;
   summary_["wall_time_s"] = t.wall_time_s;
   summary_["dt"] = {{"min", json_number(steps_ ? dt_min_ : NAN)}, {"max", json_number(dt_max_)}};
   const PhaseTimes& ph = step.times();

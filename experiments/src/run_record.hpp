@@ -29,6 +29,7 @@ struct RunTotals {
   double simulated_time;
   long steps;
   std::size_t escaped;
+  std::size_t wall_reflections;
   double wall_time_s;
   double step_loop_s;
   double output_s;

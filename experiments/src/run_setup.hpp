@@ -31,6 +31,7 @@ struct LoopState {
   long next_row = 0;
   std::size_t next_snapshot = 0;
   std::size_t escaped = 0;
+  std::size_t wall_reflections = 0;
   double particle_steps = 0.0;
   double initial_area = 0.0;
   bool dumped = false; // the PPE system was written (solver.dump_time)
@@ -40,8 +41,8 @@ struct LoopState {
 // loaded alike.
 template <class Archive, class Loop, class Report>
 void loop_fields(Archive& a, Loop& loop, Report& last) {
-  a.io(loop.t, loop.steps, loop.next_row, loop.next_snapshot, loop.escaped, loop.particle_steps,
-       loop.initial_area, loop.dumped);
+  a.io(loop.t, loop.steps, loop.next_row, loop.next_snapshot, loop.escaped, loop.wall_reflections,
+       loop.particle_steps, loop.initial_area, loop.dumped);
   a.io(last.solve.iterations, last.solve.relative_residual, last.unknowns, last.surface);
 }
 

@@ -208,6 +208,7 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
         loop.dumped = true;
       }
       loop.escaped += last.escaped;
+      loop.wall_reflections += last.wall_reflections;
       record.add_step(last, dt);
       t += dt;
       ++steps;
@@ -256,8 +257,8 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   close_outputs(series, soil, outcome);
   step.release_work_memory(); // the final alpha shape must not add to the peak memory of a step
   record.finish(cloud, step, soil,
-                {t, steps, loop.escaped, seconds_since(start), loop_seconds, output_seconds,
-                 loop.particle_steps, loop.initial_area});
+                {t, steps, loop.escaped, loop.wall_reflections, seconds_since(start), loop_seconds,
+                 output_seconds, loop.particle_steps, loop.initial_area});
   record.add_timing("alternating", alternation.summary());
   record.write_summary(folder + "/summary.json", outcome.exit_code == 0 ? "completed" : "failed",
                        outcome.message);

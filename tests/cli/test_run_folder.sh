@@ -54,7 +54,7 @@ refused flipped_last_byte checkpoint.bin "checksum mismatch" \
 refused truncated checkpoint.bin "truncated" 'truncate -s 2000 checkpoint.bin'
 refused empty checkpoint.bin "empty" 'truncate -s 0 checkpoint.bin'
 refused random_bytes checkpoint.bin "not an mpslab checkpoint" 'head -c 4096 /dev/urandom >checkpoint.bin'
-refused other_version checkpoint.bin "format 2, this build reads format 4" \
+refused other_version checkpoint.bin "format 2, this build reads format 5" \
   'python3 -c "b=bytearray(open(\"checkpoint.bin\",\"rb\").read()); b[8]=2; open(\"checkpoint.bin\",\"wb\").write(b)"'
 refused huge_string_length checkpoint.bin "checksum mismatch|corrupt" \
   'python3 -c "b=bytearray(open(\"checkpoint.bin\",\"rb\").read()); b[36:44]=b\"\\xff\"*8; open(\"checkpoint.bin\",\"wb\").write(b)"'
