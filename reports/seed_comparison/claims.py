@@ -54,8 +54,8 @@ def main():
     end = float(case.get("end_s", 5.0))
     runs = {m: [run_figures(f, end) for f in model_runs(a.runs, m)] for m in MODELS}
     runs = {m: r for m, r in runs.items() if r}
-    if GRAINS not in runs:
-        print("claims: no %s runs in %s" % (GRAINS, a.runs), file=sys.stderr)
+    if not runs:
+        print("claims: no runs in %s" % a.runs, file=sys.stderr)
         return 1
     lines = ["# Toyota & Kobayashi's claims, measured", "",
              "Case `%s`, command `%s`. Builds of the runs: %s." % (
@@ -82,6 +82,19 @@ def main():
             fmt(restricted_mean(*times["relative"], end)), fmt(restricted_mean(*times["absolute"], end)),
             fmt(rm), fmt(r1), fmt(r3)))
 
+    if GRAINS not in runs:
+        lines += ["", "The claims compare the grains (%s) with the groups; this case has no grains." % GRAINS]
+    else:
+        lines += claim_lines(runs, end)
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "claims.md").write_text("\n".join(lines) + "\n")
+    plot(runs, end, out / "kaplan_meier.png")
+    print("wrote %s" % (out / "claims.md"))
+    return 0
+
+
+def claim_lines(runs, end):
     def rmst_difference(key):
         def stat(x, y):  # x: groups, y: grains; items are (time, settled)
             return (restricted_mean([u[0] for u in x], [u[1] for u in x], end) -
@@ -94,7 +107,7 @@ def main():
     def log_ratio(x, y):
         return float(np.log(np.median(x) / np.median(y)))
 
-    lines += ["", "## The claims, grains against each group model", "",
+    lines = ["", "## The claims, grains against each group model", "",
               "Effect, 95 % bootstrap interval [low, high], and the permutation-test p-value (10,000 relabellings).",
               "", "| claim | pair | effect | interval | p | supports the claim? |", "|---|---|---|---|---|---|"]
     grains = runs[GRAINS]
@@ -119,12 +132,7 @@ def main():
               "contradicted when it lies on the other side and p < 0.05, and otherwise not resolved at this N. Wall times are "
               "from the runs' own sitting (two runs at a time on two cores), so the cost ratio carries that noise.",
               "", "Figure: kaplan_meier.png (the fraction of runs still moving, by threshold)."]
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "claims.md").write_text("\n".join(lines) + "\n")
-    plot(runs, end, out / "kaplan_meier.png")
-    print("wrote %s" % (out / "claims.md"))
-    return 0
+    return lines
 
 
 def verdict(effect, low, high, p, sign):
