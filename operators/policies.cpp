@@ -9,9 +9,8 @@
 #include <string>
 
 namespace mpslab {
-namespace {
 
-double parse_number(std::string_view key, std::string_view value) {
+double parse_policy_number(std::string_view key, std::string_view value) {
   double x = 0.0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), x);
   if (error != std::errc{} || end != value.data() + value.size() || !std::isfinite(x))
@@ -20,8 +19,10 @@ double parse_number(std::string_view key, std::string_view value) {
   return x;
 }
 
+namespace {
+
 double parse_positive(std::string_view key, std::string_view value) {
-  const double x = parse_number(key, value);
+  const double x = parse_policy_number(key, value);
   if (!(x > 0.0))
     throw std::invalid_argument("policies." + std::string(key) +
                                 ": expected a positive number, got '" + std::string(value) + "'");
@@ -31,14 +32,10 @@ double parse_positive(std::string_view key, std::string_view value) {
 // The keys of every declared free-surface parameter, once each.
 std::vector<std::string> free_surface_parameter_keys() {
   std::vector<std::string> keys;
-  [&]<std::size_t... k>(std::index_sequence<k...>) {
-    (for_each_parameter<std::variant_alternative_t<k, FreeSurfacePolicy>>([&](const auto& p) {
-       if (std::find(keys.begin(), keys.end(), p.key) == keys.end())
-         keys.emplace_back(p.key);
-     }),
-     ...);
-  }
-  (std::make_index_sequence<std::variant_size_v<FreeSurfacePolicy>>{});
+  for_each_variant_parameter<FreeSurfacePolicy>([&](std::string_view, const auto& p) {
+    if (std::find(keys.begin(), keys.end(), p.key) == keys.end())
+      keys.emplace_back(p.key);
+  });
   return keys;
 }
 
@@ -62,7 +59,7 @@ void set_operator_policy(OperatorPolicies& policies, std::string_view key, std::
   else if (key == "re_lap")
     policies.neighbours.re_lap = parse_positive(key, value);
   else if (!free_surface_policies_with(key).empty()) {
-    if (!set_policy_parameter(policies.free_surface, key, parse_number(key, value)))
+    if (!set_policy_parameter(policies.free_surface, key, parse_policy_number(key, value)))
       throw std::invalid_argument("policies." + std::string(key) + " applies to free_surface = " +
                                   free_surface_policies_with(key) + ", but free_surface is " +
                                   std::string(policy_name(policies.free_surface)));
@@ -77,20 +74,11 @@ void set_operator_policy(OperatorPolicies& policies, std::string_view key, std::
 
 std::string free_surface_policies_with(std::string_view key) {
   std::string names;
-  [&]<std::size_t... k>(std::index_sequence<k...>) {
-    (for_each_parameter<std::variant_alternative_t<k, FreeSurfacePolicy>>([&](const auto& p) {
-       if (p.key == key)
-         names += (names.empty() ? "" : ", ") +
-                  std::string(std::variant_alternative_t<k, FreeSurfacePolicy>::name);
-     }),
-     ...);
-  }
-  (std::make_index_sequence<std::variant_size_v<FreeSurfacePolicy>>{});
+  for_each_variant_parameter<FreeSurfacePolicy>([&](std::string_view policy, const auto& p) {
+    if (p.key == key)
+      names += (names.empty() ? "" : ", ") + std::string(policy);
+  });
   return names;
-}
-
-double parse_policy_number(std::string_view key, std::string_view value) {
-  return parse_number(key, value);
 }
 
 std::vector<OperatorPolicyAxis> operator_policy_axes() {

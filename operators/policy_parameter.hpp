@@ -52,15 +52,29 @@ void for_each_parameter(F&& f) {
       f(parameter);
 }
 
+// f(P::name, parameter) for each declared parameter of each alternative P of a policy variant.
+template <class Variant, class F>
+void for_each_variant_parameter(F&& f) {
+  [&]<std::size_t... k>(std::index_sequence<k...>) {
+    (for_each_parameter<std::variant_alternative_t<k, Variant>>(
+         [&](const auto& p) { f(std::variant_alternative_t<k, Variant>::name, p); }),
+     ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+
+// A parameter value as the messages and `mpslab list` print it ("%g").
+inline std::string parameter_value_text(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return buffer;
+}
+
 // "> 0 and <= 1", the range of a parameter in words.
 template <class P>
 std::string admissible_range(const PolicyParameter<P>& p) {
-  auto number = [](double x) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", x);
-    return std::string(buffer);
-  };
-  return std::string(p.min_exclusive ? "> " : ">= ") + number(p.min) + " and <= " + number(p.max);
+  return std::string(p.min_exclusive ? "> " : ">= ") + parameter_value_text(p.min) +
+         " and <= " + parameter_value_text(p.max);
 }
 
 // Sets the parameter `key` of the chosen alternative of a policy variant. Returns false when that
@@ -77,11 +91,8 @@ bool set_policy_parameter(Variant& policy, std::string_view key, double value) {
             return;
           if (!p.admits(value))
             throw std::invalid_argument("policies." + std::string(key) + ": expected a number " +
-                                        admissible_range(p) + ", got " + [&] {
-                                          char buffer[32];
-                                          std::snprintf(buffer, sizeof buffer, "%g", value);
-                                          return std::string(buffer);
-                                        }());
+                                        admissible_range(p) + ", got " +
+                                        parameter_value_text(value));
           chosen.*p.member = value;
           found = true;
         });

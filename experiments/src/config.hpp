@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 namespace mpslab {
@@ -21,6 +22,12 @@ using ParameterisedPolicies =
     std::tuple<NumberDensitySurface, AreaSurface, AreaScaledSurface, AreaCoveredSurface,
                NeighbourCountSurface, AlphaShapeSurface, DensityConstraint, MixedConstraint,
                TextbookCollision, FickianShifting, WallReflection>;
+
+// Whether policy P's parameters are held (and so read from a config) in ParameterisedPolicies.
+template <class P, class Tuple = ParameterisedPolicies>
+constexpr bool configured_policy = false;
+template <class P, class... T>
+constexpr bool configured_policy<P, std::tuple<T...>> = (std::is_same_v<P, T> || ...);
 
 struct GeometryConfig {
   double tank_width = 0.6;

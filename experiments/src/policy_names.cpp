@@ -5,7 +5,6 @@
 #include "operators/policies.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <utility>
 
 namespace mpslab {
@@ -15,10 +14,8 @@ template <class P>
 std::vector<std::string> parameter_lines() {
   std::vector<std::string> lines;
   for_each_parameter<P>([&](const PolicyParameter<P>& p) {
-    char value[32];
-    std::snprintf(value, sizeof value, "%g", p.default_value());
-    lines.push_back(std::string(p.key) + " = " + value + " (" + admissible_range(p) +
-                    "): " + std::string(p.doc));
+    lines.push_back(std::string(p.key) + " = " + parameter_value_text(p.default_value()) + " (" +
+                    admissible_range(p) + "): " + std::string(p.doc));
   });
   return lines;
 }

@@ -3,11 +3,6 @@
 namespace mpslab {
 namespace {
 
-template <class P, class Tuple>
-constexpr bool configured_in = false;
-template <class P, class... T>
-constexpr bool configured_in<P, std::tuple<T...>> = (std::is_same_v<P, T> || ...);
-
 // The policy of this name, with its parameters as the config set them (PoliciesConfig::parameters
 // holds every parameterised policy; the others have nothing to set).
 template <class Variant>
@@ -16,7 +11,7 @@ Variant choose(std::string_view axis, const std::string& name, const PoliciesCon
   std::visit(
       [&](auto& policy) {
         using P = std::remove_cvref_t<decltype(policy)>;
-        if constexpr (configured_in<P, ParameterisedPolicies>)
+        if constexpr (configured_policy<P>)
           policy = std::get<P>(p.parameters);
       },
       chosen);

@@ -26,13 +26,8 @@ l0 = 0.01
 end = 0.1
 )";
 
-template <class P, class Tuple>
-constexpr bool tuple_holds = false;
-template <class P, class... T>
-constexpr bool tuple_holds<P, std::tuple<T...>> = (std::is_same_v<P, T> || ...);
 template <class P>
-struct in_parameter_tuple
-    : std::bool_constant<!ParameterisedPolicy<P> || tuple_holds<P, ParameterisedPolicies>> {};
+struct in_parameter_tuple : std::bool_constant<!ParameterisedPolicy<P> || configured_policy<P>> {};
 
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {

@@ -23,17 +23,13 @@ TEMPLATE_LIST_TEST_CASE("free-surface parameters: defaults within their declared
 
 TEST_CASE("a key shared by free-surface tests is declared alike", "[policies][parameters]") {
   std::map<std::string, std::string> seen; // key -> "default range doc"
-  [&]<std::size_t... k>(std::index_sequence<k...>) {
-    (for_each_parameter<std::variant_alternative_t<k, FreeSurfacePolicy>>([&](const auto& p) {
-       const std::string declared =
-           std::to_string(p.default_value()) + " " + admissible_range(p) + " " + std::string(p.doc);
-       const auto [it, inserted] = seen.emplace(std::string(p.key), declared);
-       INFO(p.key);
-       CHECK(it->second == declared);
-     }),
-     ...);
-  }
-  (std::make_index_sequence<std::variant_size_v<FreeSurfacePolicy>>{});
+  for_each_variant_parameter<FreeSurfacePolicy>([&](std::string_view, const auto& p) {
+    const std::string declared =
+        std::to_string(p.default_value()) + " " + admissible_range(p) + " " + std::string(p.doc);
+    const auto [it, inserted] = seen.emplace(std::string(p.key), declared);
+    INFO(p.key);
+    CHECK(it->second == declared);
+  });
   CHECK(seen.count("area_c") == 1);
 }
 
