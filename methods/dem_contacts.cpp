@@ -62,7 +62,7 @@ std::vector<DemContact> SpringDashpotContacts::candidates(const SoilMembers& soi
       found.push_back({i, static_cast<long>(TankWall::floor)});
     if (tank_width_ - x.x() < r)
       found.push_back({i, static_cast<long>(TankWall::right)});
-    if (x.x() < r)
+    if (x.x() - left_wall_ < r)
       found.push_back({i, static_cast<long>(TankWall::left)});
     for (; pair < neighbour_pairs_.size() && neighbour_pairs_[pair].first == i; ++pair) {
       const std::size_t j = neighbour_pairs_[pair].second;
@@ -168,8 +168,9 @@ ContactStatistics SpringDashpotContacts::evaluate(const SoilMembers& soil,
                 ? Vec<2>(-1.0, 0.0)
                 : (wall == TankWall::right ? Vec<2>(1.0, 0.0) : Vec<2>(0.0, -1.0));
       g.t = Vec<2>(-g.n.y(), g.n.x());
-      const double distance =
-          wall == TankWall::left ? x.x() : (wall == TankWall::right ? tank_width_ - x.x() : x.y());
+      const double distance = wall == TankWall::left
+                                  ? x.x() - left_wall_
+                                  : (wall == TankWall::right ? tank_width_ - x.x() : x.y());
       g.overlap = r_i - distance;
       g.lever_i = x + r_i * g.n - body_i.centre;
       g.contact_velocity = soil.velocity[i] + soil.angular_velocity[i] * r_i * g.t;

@@ -62,6 +62,9 @@ public:
                              std::vector<BodyLoad>& contact_load);
 
   const std::vector<DemContact>& contacts() const { return contacts_; }
+  // The left wall's plane, x = 0 by default; a dam's gate during the dry settling
+  // (SoilIntegrator::settle).
+  void set_left_wall(double x) { left_wall_ = x; }
   // Contact history and the Verlet list, for checkpoints (state_archive.hpp).
   void save(StateWriter& out) const;
   void load(StateReader& in);
@@ -78,6 +81,7 @@ private:
 
   DemParameters params_;
   double tank_width_;
+  double left_wall_ = 0.0;
   double zeta_soil_;
   double zeta_wall_;
   std::vector<DemContact> contacts_;

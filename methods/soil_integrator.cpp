@@ -223,12 +223,14 @@ double SoilIntegrator::total_mass() const {
 }
 
 bool SoilIntegrator::settle(ParticleCloud<2>& cloud, const Vec<2>& gravity, double duration,
-                            const volatile std::sig_atomic_t* stop) {
+                            const volatile std::sig_atomic_t* stop, double gate) {
   if (!(duration > 0.0))
     return true;
   const std::vector<Vec<2>> acceleration(cloud.size(), gravity);
   stop_ = stop;
+  contacts_.set_left_wall(gate);
   advance(cloud, acceleration, duration);
+  contacts_.set_left_wall(0.0);
   stop_ = nullptr;
   return !(stop && *stop);
 }

@@ -63,10 +63,12 @@ public:
   void hold_fixed(bool fixed);
   bool fixed() const { return fixed_; }
   // Dry DEM-only settling: advance with hydrodynamic acceleration = gravity for `duration`.
+  // With gate > 0 the left wall stands at x = gate meanwhile, as the gate that holds a dam
+  // break's water column, so that no body rolls into the water it is released beside.
   // With `stop`: checked before every sub-step; returns false (the settling cut short) once it is
   // set, true when the settling ran its full duration.
   bool settle(ParticleCloud<2>& cloud, const Vec<2>& gravity, double duration,
-              const volatile std::sig_atomic_t* stop = nullptr);
+              const volatile std::sig_atomic_t* stop = nullptr, double gate = 0.0);
 
   double contact_duration() const { return contact_duration_; } // t_c of the stiffest contact [s]
   double dt_dem() const { return dt_dem_; }                     // dt_fraction * t_c [s]

@@ -29,6 +29,38 @@ DemParameters dem_parameters(const DemConfig& c) {
   return p;
 }
 
+double settling_gate(const RunConfig& config, const ParticleCloud<2>& cloud) {
+  const double gate = config.geometry.column_width;
+  if (!config.particles.file.empty() || !(gate > 0.0))
+    return 0.0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.kind[i] == ParticleKind::soil &&
+        cloud.position[i].x() - 0.5 * cloud.diameter[i] < gate)
+      return 0.0;
+  return gate;
+}
+
+// After the dry settling no soil particle may reach into the water it is released beside: the first
+// pressure solve answers such an overlap with an explosion.
+void check_clear_of_water(const ParticleCloud<2>& cloud) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (cloud.kind[i] != ParticleKind::soil)
+      continue;
+    for (std::size_t j = 0; j < cloud.size(); ++j) {
+      if (cloud.kind[j] != ParticleKind::fluid)
+        continue;
+      const double contact = 0.5 * (cloud.diameter[i] + cloud.diameter[j]);
+      const double distance = (cloud.position[i] - cloud.position[j]).norm();
+      if (distance < (1.0 - 1e-6) * contact)
+        throw std::runtime_error(fmt::format(
+            "soil.settle_time: after the dry settling soil particle {} at ({:g}, {:g}) m is {:g} "
+            "m from fluid particle {}, inside it (contact at {:g} m); place the pile clear of "
+            "the water or shorten the settling",
+            i, cloud.position[i].x(), cloud.position[i].y(), distance, j, contact));
+    }
+  }
+}
+
 SoilCoupling::SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud) {
   if (cloud.count(ParticleKind::soil) == 0)
     return;
@@ -48,8 +80,10 @@ bool SoilCoupling::start(const RunConfig& config, ParticleCloud<2>& cloud,
     return true;
   if (config.soil.settle_time > 0 && !config.soil.fixed) {
     integrator_->set_time(-config.soil.settle_time);
-    if (!integrator_->settle(cloud, Vec<2>(0.0, -config.gravity), config.soil.settle_time, stop))
+    if (!integrator_->settle(cloud, Vec<2>(0.0, -config.gravity), config.soil.settle_time, stop,
+                             settling_gate(config, cloud)))
       return false;
+    check_clear_of_water(cloud);
   }
   integrator_->set_time(0.0);
   integrator_->reset_max_overlap();

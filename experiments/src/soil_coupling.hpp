@@ -18,6 +18,12 @@ namespace mpslab {
 class RunRecord;
 
 DemParameters dem_parameters(const DemConfig& config);
+// The dam's gate of the dry settling: x = geometry.column_width when the water column stands at the
+// left wall and the whole pile to its right, else 0 (none; SoilIntegrator::settle).
+double settling_gate(const RunConfig& config, const ParticleCloud<2>& cloud);
+// Throws std::runtime_error naming the pair when a soil particle lies inside a fluid particle
+// (closer than half the sum of their diameters), as a pile settled into the water would.
+void check_clear_of_water(const ParticleCloud<2>& cloud);
 
 class SoilCoupling {
 public:

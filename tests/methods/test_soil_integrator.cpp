@@ -1,6 +1,6 @@
 // The soil integrator as the MPS-DEM coupling uses it: sub-steps per MPS step, bodies in cloud
 // order, the per-body records of soil.csv (hydrodynamic and mean contact load), the cloud written
-// back, and the dry settling before release.
+// back, and the dry settling before release (behind a dam's gate).
 #include "methods/hex_cluster.hpp"
 #include "methods/soil_integrator.hpp"
 
@@ -66,4 +66,29 @@ TEST_CASE("per-body records: a grain and a group resting on the floor", "[soil]"
   CHECK(cloud.position[20].x() == records[1].x);
   CHECK(cloud.position.front() == Vec<2>(0.01, 0.3));
   CHECK(cloud.velocity.back() == Vec<2>::Zero());
+}
+
+TEST_CASE("the dry settling behind a gate keeps a grain out of the water column's place",
+          "[soil]") {
+  // A grain thrown left along the floor at 1 m/s: without the gate it passes x = 0.2 m in 0.3 s;
+  // with the gate at 0.2 m it stops against it; afterwards the left wall is back at x = 0.
+  auto thrown_grain = [] {
+    ParticleCloud<2> cloud;
+    cloud.add(ParticleKind::soil, L, rho, Vec<2>(0.25, 0.5 * L));
+    cloud.velocity[0] = Vec<2>(-1.0, 0.0);
+    return cloud;
+  };
+  ParticleCloud<2> free_cloud = thrown_grain();
+  SoilIntegrator free_soil(free_cloud, {}, W);
+  free_soil.settle(free_cloud, Vec<2>(0.0, -g), 0.3);
+  CHECK(free_cloud.position[0].x() < 0.2);
+
+  ParticleCloud<2> gated_cloud = thrown_grain();
+  SoilIntegrator gated_soil(gated_cloud, {}, W);
+  gated_soil.settle(gated_cloud, Vec<2>(0.0, -g), 0.3, nullptr, 0.2);
+  CHECK(gated_cloud.position[0].x() - 0.5 * L > 0.2 - 0.01 * L);
+  const std::vector<Vec<2>> pushed_left(1, Vec<2>(-5.0, -g)); // the gate is gone after the settling
+  for (int k = 0; k < 400; ++k)
+    gated_soil.advance(gated_cloud, pushed_left, 1e-3);
+  CHECK(gated_cloud.position[0].x() < 0.2);
 }
