@@ -81,10 +81,11 @@ void validate_config(const RunConfig& c, const ConfigFailure& fail) {
                        "fluid starts {} m from its centre, beyond re l0 = {} m): expected "
                        "radius = 'averaged' for grains this much larger than l0",
                        s.diameter, (s.diameter + l0) / 2, reach));
-    if (s.model == "groups" && std::abs(s.diameter - 5 * s.member_diameter) > 1e-9 * s.diameter)
-      fail("soil.member_diameter", fmt::format("expected a 19-member group spanning the grain: "
-                                               "member_diameter = diameter / 5 = {} m",
-                                               s.diameter / 5));
+    if (s.model == "groups" && !(s.member_diameter <= s.diameter / 3 * (1 + 1e-9)))
+      fail("soil.member_diameter",
+           fmt::format("expected a group of at least one ring of members inside the grain: "
+                       "member_diameter <= diameter / 3 = {} m, got {} m",
+                       s.diameter / 3, s.member_diameter));
   }
   for (const auto& p : c.probes)
     if (p.x < 0 || p.x > g.tank_width || p.y < 0 || p.y > g.tank_height)

@@ -35,16 +35,24 @@ std::vector<Vec<2>> soil_pile_centres(const SoilConfig& soil) {
   return centres;
 }
 
-std::vector<Vec<2>> hexagonal_group_offsets(double d) {
+std::vector<Vec<2>> rigid_group_offsets(double diameter, double d) {
+  // The points of a triangular lattice of spacing d (rows horizontal, one point at the centre)
+  // within diameter/2 - d/2 of the centre, by hexagonal ring: ring k's points lie at least
+  // k d sqrt(3)/2 from the centre, so the rings beyond radius / (d sqrt(3)/2) hold none.
+  const double radius = 0.5 * (diameter - d) * (1 + 1e-9);
+  const int rings = static_cast<int>(std::ceil(radius / (0.5 * std::sqrt(3.0) * d)));
   std::vector<Vec<2>> q{Vec<2>::Zero()};
-  for (int ring = 1; ring <= 2; ++ring)
+  for (int ring = 1; ring <= rings; ++ring)
     for (int side = 0; side < 6; ++side) {
       const double a0 = side * M_PI / 3,
                    a1 = (side + 1) * M_PI / 3; // vertices at 0, 60, ...: flat bottom
       const Vec<2> v0 = ring * d * Vec<2>(std::cos(a0), std::sin(a0));
       const Vec<2> v1 = ring * d * Vec<2>(std::cos(a1), std::sin(a1));
-      for (int s = 0; s < ring; ++s)
-        q.push_back(v0 + (v1 - v0) * (static_cast<double>(s) / ring));
+      for (int s = 0; s < ring; ++s) {
+        const Vec<2> p = v0 + (v1 - v0) * (static_cast<double>(s) / ring);
+        if (p.norm() <= radius)
+          q.push_back(p);
+      }
     }
   return q;
 }
@@ -53,11 +61,13 @@ void add_soil(ParticleCloud<2>& cloud, const SoilConfig& soil) {
   if (soil.model == "none")
     return;
   const auto centres = soil_pile_centres(soil);
-  const auto offsets = hexagonal_group_offsets(soil.member_diameter);
-  // A group's lowest members sit sqrt(3) d below its centre: a group of the bottom row is lowered
-  // onto the grain's footprint (its lowest member base_y above the floor).
-  const double drop =
-      soil.diameter / 2 - (std::sqrt(3.0) * soil.member_diameter + soil.member_diameter / 2);
+  const auto offsets = rigid_group_offsets(soil.diameter, soil.member_diameter);
+  // A group of the bottom row is lowered onto the grain's footprint: its lowest members' base on
+  // the grain's (base_y above the floor).
+  double lowest = 0.0;
+  for (const auto& q : offsets)
+    lowest = std::min(lowest, q.y());
+  const double drop = soil.diameter / 2 - (-lowest + soil.member_diameter / 2);
   for (std::size_t g = 0; g < centres.size(); ++g) {
     if (soil.model == "grains") {
       cloud.add(ParticleKind::soil, soil.diameter, soil.density, centres[g]);

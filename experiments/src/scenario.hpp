@@ -69,9 +69,11 @@ extern template void remove_fluid_overlapping_soil<3>(ParticleCloud<3>&);
 // that no two grains overlap.
 std::vector<Vec<2>> soil_pile_centres(const SoilConfig& soil);
 
-// The 19 members (1 + 6 + 12, hexagonal, flat side down) of a group spanning `span` corner to
-// corner.
-std::vector<Vec<2>> hexagonal_group_offsets(double member_diameter);
+// The members of a rigid group standing for a grain of `diameter`: the points of a triangular
+// lattice of spacing member_diameter (rows horizontal, flat side down) whose members lie inside the
+// grain, in rings about the centre. Members of diameter / 5: the 19 of 1 + 6 + 12, spanning the
+// grain corner to corner; of diameter / 10: 73.
+std::vector<Vec<2>> rigid_group_offsets(double diameter, double member_diameter);
 
 // Adds the pile as free grains or as rigid groups (group id = grain index) per soil.model.
 void add_soil(ParticleCloud<2>& cloud, const SoilConfig& soil);

@@ -44,12 +44,16 @@ def kaplan_meier(times, events):
     return np.array(t_out), np.array(s_out)
 
 
-def km_median(times, events):
-    """The first time the Kaplan-Meier estimate falls to 0.5 or below; inf if it never does (more than half the
-    runs censored before settling)."""
+def km_quantile(times, events, q):
+    """The q-quantile of the settle time from the Kaplan-Meier estimate: the first time the fraction still moving
+    falls to 1 - q or below; inf if it never does (too many runs censored before settling)."""
     t, s = kaplan_meier(times, events)
-    below = np.nonzero(s <= 0.5)[0]
+    below = np.nonzero(s <= 1.0 - q + 1e-12)[0]
     return float(t[below[0]]) if below.size else float("inf")
+
+
+def km_median(times, events):
+    return km_quantile(times, events, 0.5)
 
 
 def median_iqr(values):

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-# Fed by experiments/seed_comparison/run (the seed comparison; the seed's Fig. 1): reads the VTK snapshots
-# listed in <runs>/<model>/seed_1/snapshot.pvd and draws snapshots.png, one row per model x one column per time
-# (0.00, 0.57, 1.80 s): water as points, soil grains as circles of their true diameter (a group as its members,
-# coloured by group), walls in grey; dummy particles left out. A time the run did not reach is marked as missing.
+# Fed by experiments/seed_comparison/run (the seed comparison; Toyota & Kobayashi's Fig. 1): reads the VTK snapshots
+# listed in <runs>/<cell>/seed_1/snapshot.pvd and draws, in the seed's layout (one row per cell x one column per
+# time: 0.00, 0.57, 1.80 s), snapshots_seed_pair.png (the seed's two cells) and snapshots_same_water.png (both soil
+# models in EMPS water); a case without those pairs gets snapshots.png of all its cells. Water as points, soil grains
+# as circles of their true diameter (a group as its members, coloured by group), walls in grey; dummy particles left
+# out. A time the run did not reach is marked as missing.
 import argparse
 import sys
 from pathlib import Path
@@ -15,7 +17,7 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from runs_common import LABELS, MODELS, model_runs, read_vtu, snapshots, summary  # noqa: E402
+from runs_common import case_cells, case_description, cell_label, cell_runs, read_vtu, snapshots, summary  # noqa
 
 TIMES = [0.0, 0.57, 1.8]
 
@@ -43,18 +45,10 @@ def draw(ax, vtu):
             circles(ax, xy[soil], d[soil], "#c8964b", edgecolors="#5a3a1a", linewidths=0.4)
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", required=True)
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    models = [m for m in MODELS if model_runs(a.runs, m)]
-    if not models:
-        print("plot_snapshots: no runs in %s" % a.runs, file=sys.stderr)
-        return 1
-    fig, axes = plt.subplots(len(models), len(TIMES), figsize=(11, 2.6 * len(models) + 0.4), squeeze=False)
-    for row, model in enumerate(models):
-        folder = model_runs(a.runs, model)[0]
+def panel(case_dir, cells, path, title):
+    fig, axes = plt.subplots(len(cells), len(TIMES), figsize=(11, 2.6 * len(cells) + 0.4), squeeze=False)
+    for row, (name, cell) in enumerate(cells):
+        folder = cell_runs(case_dir, name)[0]
         status = summary(folder).get("status", "")
         snaps = snapshots(folder)
         shown_last = False
@@ -71,7 +65,6 @@ def main():
             if match:
                 draw(ax, match[0])
             elif not shown_last and status != "completed" and snaps and snaps[-1][0] < t:
-                # the last good state of a failed run, in the first column it did not reach
                 draw(ax, snaps[-1][1])
                 ax.text(0.3, 0.37, "run failed at t = %.3f s:\nlast good state" % snaps[-1][0], ha="center",
                         va="center", fontsize=8, color="#b00000")
@@ -81,14 +74,35 @@ def main():
             if row == 0:
                 ax.set_title("t = %.2f s" % t, fontsize=10)
             if col == 0:
-                ax.set_ylabel(LABELS[model] + "\n" + folder.name, fontsize=8)
-    fig.suptitle("Dam break on a 9-8-7-6 soil pile (water points, soil at true diameter, groups by colour)",
-                 fontsize=10)
+                ax.set_ylabel(cell_label(name, cell) + "\n" + folder.name, fontsize=8)
+    fig.suptitle(title + " (water points, soil at true diameter, groups by colour)", fontsize=10)
     fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+    print("wrote %s" % path)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--runs", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    cells = dict(case_cells(a.runs))
+    if not cells:
+        print("plot_snapshots: no runs in %s" % a.runs, file=sys.stderr)
+        return 1
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out / "snapshots.png", dpi=150)
-    print("wrote %s" % (out / "snapshots.png"))
+    case = case_description(a.runs)
+    drawn = 0
+    for key, file, title in (("seed_pair", "snapshots_seed_pair.png", "Toyota & Kobayashi's pair"),
+                             ("same_water_pair", "snapshots_same_water.png", "Both soil models in EMPS water")):
+        pair = [c for c in case.get(key, []) if c in cells]
+        if len(pair) == 2:
+            panel(a.runs, [(c, cells[c]) for c in pair], out / file, title)
+            drawn += 1
+    if not drawn:
+        panel(a.runs, list(cells.items()), out / "snapshots.png", "Dam break on a 9-8-7-6 soil pile")
     return 0
 
 

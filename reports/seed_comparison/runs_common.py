@@ -1,5 +1,6 @@
-# Shared by the seed-comparison report scripts (fed by experiments/seed_comparison/run): finds the run folders of one
-# case (<case>/<model>/seed_<k>/ with summary.json, timeseries.csv, soil.csv, snapshot.pvd) and reads them.
+# Shared by the seed-comparison report scripts (fed by experiments/seed_comparison/run): finds the cells and run
+# folders of one case (<case>/<cell>/cell.json and <case>/<cell>/seed_<k>/ with summary.json, timeseries.csv,
+# soil.csv, snapshot.pvd) and reads them.
 # Reads only run folders; writes nothing.
 import csv
 import json
@@ -8,12 +9,10 @@ from pathlib import Path
 
 import numpy as np
 
-MODELS = ["non_uniform", "uniform_group", "uniform_group_buoyancy_matched", "uniform_group_emps", "size_ratio_10",
-          "size_ratio_20"]
-LABELS = {"non_uniform": "non-uniform (EMPS grains)", "uniform_group": "uniform-group (classic, 3.50 g/cm3)",
-          "uniform_group_buoyancy_matched": "uniform-group, buoyancy matched (3.17 g/cm3)",
-          "uniform_group_emps": "uniform-group in EMPS water (3.50 g/cm3)",
-          "size_ratio_10": "size ratio 10 (6 grains of 5 cm)", "size_ratio_20": "size ratio 20 (1 grain of 10 cm)"}
+WATER_LABELS = {"seed": "seed water", "emps": "EMPS water", "validated": "validated water",
+                "validated_particle": "validated water, p = 0 on particles"}
+SOIL_LABELS = {"grains": "grains", "groups": "groups"}
+DENSITY_LABELS = {"mass_matched": "mass matched", "buoyancy_matched": "buoyancy matched"}
 
 
 def case_description(case_dir):
@@ -23,9 +22,34 @@ def case_description(case_dir):
         return {}
 
 
-def model_runs(case_dir, model):
-    """Run folders of one model, by seed, that have a summary.json."""
-    folders = sorted((Path(case_dir) / model).glob("seed_*"), key=lambda p: int(p.name.split("_")[1]))
+def case_cells(case_dir):
+    """[(name, cell)] of one case: the cell folders with a cell.json (config, sets, soil_model, water_model,
+    group_density), in case.json's order, then any others by name."""
+    found = {}
+    for f in sorted(Path(case_dir).glob("*/cell.json")):
+        try:
+            found[f.parent.name] = json.loads(f.read_text())
+        except (OSError, ValueError):
+            continue
+    order = [c for c in case_description(case_dir).get("cells", []) if c in found]
+    order += [c for c in sorted(found) if c not in order]
+    return [(c, found[c]) for c in order if cell_runs(case_dir, c)]
+
+
+def cell_label(name, cell):
+    """"groups, seed water, mass matched"; a cell without factors (a config run as it is) by its name."""
+    if not cell.get("soil_model"):
+        return name
+    parts = [SOIL_LABELS.get(cell["soil_model"], cell["soil_model"]),
+             WATER_LABELS.get(cell["water_model"], cell["water_model"])]
+    if cell.get("group_density"):
+        parts.append(DENSITY_LABELS.get(cell["group_density"], cell["group_density"]))
+    return ", ".join(parts)
+
+
+def cell_runs(case_dir, name):
+    """Run folders of one cell, by seed, that have a summary.json."""
+    folders = sorted((Path(case_dir) / name).glob("seed_*"), key=lambda p: int(p.name.split("_")[1]))
     return [f for f in folders if (f / "summary.json").exists()]
 
 

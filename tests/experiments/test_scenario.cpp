@@ -109,7 +109,7 @@ TEST_CASE("a porous bed: neighbours soil.gap diameters apart, alternating rows s
 }
 
 TEST_CASE("a 19-member group spans 2.5 cm corner to corner, flat side down", "[scenario]") {
-  const auto q = hexagonal_group_offsets(0.005);
+  const auto q = rigid_group_offsets(0.025, 0.005);
   REQUIRE(q.size() == 19);
   double xmax = 0, ymin = 0;
   for (const auto& p : q) {
@@ -121,6 +121,27 @@ TEST_CASE("a 19-member group spans 2.5 cm corner to corner, flat side down", "[s
   for (const auto& p : q)
     bottom += std::abs(p.y() - ymin) < 1e-12;
   CHECK(bottom == 3);
+}
+
+TEST_CASE("a group of members of a tenth of the grain: 73 members, every one inside the grain",
+          "[scenario]") {
+  const double D = 0.025, L = 0.0025;
+  const auto q = rigid_group_offsets(D, L);
+  CHECK(q.size() == 73);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    CHECK(q[i].norm() + L / 2 <= D / 2 * (1 + 1e-9));
+    for (std::size_t j = i + 1; j < q.size(); ++j)
+      CHECK((q[i] - q[j]).norm() >= L * (1 - 1e-9));
+  }
+  RunConfig c = seed_like("groups");
+  c.particles.l0 = L;
+  c.soil.member_diameter = L;
+  const ParticleCloud<2> cloud = build_scenario(c);
+  CHECK(cloud.count(ParticleKind::soil) == 30 * 73);
+  CHECK(min_gap(cloud, ParticleKind::soil, ParticleKind::wall) >=
+        -1e-12); // the bottom row on the floor
+  CHECK(min_gap(cloud, ParticleKind::soil, ParticleKind::soil) >= 0.0);
+  CHECK(min_gap(cloud, ParticleKind::fluid, ParticleKind::soil) >= 0.0);
 }
 
 TEST_CASE("particle files round-trip and bad rows name the line", "[scenario]") {
