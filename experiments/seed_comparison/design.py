@@ -36,10 +36,29 @@ for _density, _sets in (("mass_matched", []), ("buoyancy_matched", BUOYANCY_MATC
 
 SEED_PAIR = ["grains_emps", "groups_seed_mass_matched"]  # Toyota & Kobayashi's two models
 SAME_WATER_PAIR = ["grains_emps", "groups_emps_mass_matched"]  # the two soil models in the grains' water
+QUICK = ["grains_emps", "groups_seed_mass_matched", "groups_emps_mass_matched"]
+
+# Convergence of the seed's pair and the same-water pair. fine: l0 = 2.5 mm, the grains of 10 l0 and the groups of
+# 73 members of 2.5 mm (rigid_group_offsets), mass matched at 2650 x 100 / 73 = 3630 kg/m3. half_dt: dt_max and the
+# Courant number of each config halved.
+FINE_L0 = ["particles.l0=0.0025"]
+FINE_GROUPS = FINE_L0 + ["soil.member_diameter=0.0025", "soil.density=3630"]
+HALF_DT = {"non_uniform": ["time.dt_max=5e-4", "time.courant=0.1"],
+           "uniform_group": ["time.dt_max=1e-4", "time.courant=0.1"],
+           "uniform_group_emps": ["time.dt_max=5e-4", "time.courant=0.1"]}
+
+
+def _with(name, sets):
+    return dict(CELLS[name], sets=CELLS[name]["sets"] + sets)
+
+
 DESIGNS = {
-    "quick": ["grains_emps", "groups_seed_mass_matched", "groups_emps_mass_matched"],
-    "full": list(CELLS),
+    "quick": {name: CELLS[name] for name in QUICK},
+    "full": dict(CELLS),
+    "fine": {name: _with(name, FINE_L0 if name.startswith("grains") else FINE_GROUPS) for name in QUICK},
+    "half_dt": {name: _with(name, HALF_DT[CELLS[name]["config"]]) for name in QUICK},
 }
+DEFAULT_ENSEMBLE = {"quick": 2, "full": 20, "fine": 3, "half_dt": 5}
 
 
 def cell_of_config(config):
