@@ -10,6 +10,8 @@
 # Copy each binary out of its build folder first (cp build/mpslab /tmp/mpslab_a): a rebuild replaces it. Rounds
 # default to 8, threads to 2. A failed run is reported and left out of the medians.
 set -euo pipefail
+# A short OpenMP spin at barriers unless the caller chose (experiments/src/openmp_wait.hpp).
+[[ -n ${OMP_WAIT_POLICY:-} || -n ${GOMP_SPINCOUNT:-} ]] || export GOMP_SPINCOUNT=1000
 
 usage() {
   echo "usage: compare.sh MPSLAB_A MPSLAB_B [CONFIG [--set KEY=VALUE ...]]" >&2

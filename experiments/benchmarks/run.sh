@@ -23,12 +23,14 @@
 # 4. Solver phases: bench_solver_phases (partition, permutation, DIC set-up, one preconditioner
 #    application, the whole CG) on the textbook case's PPE system dumped at 0.15 s, 1 and 2 threads.
 # 5. Instructions per particle-step (needs valgrind): callgrind counts the instructions of the step loop
-#    alone (MpsStep::advance and SoilCoupling::advance, --toggle-collect) for the four clouds of part 3, the
+#    alone (Simulation::advance: the MPS step and the soil's sub-steps, --toggle-collect) for the four clouds of part 3, the
 #    same 0.05 s, 1 thread, two clouds at a time (about 4 minutes in all). A count, not a time: it does not
 #    move with the host, so it resolves the few-% differences between the clouds that timed runs on a
 #    shared machine cannot.
 # Always quote the load average printed at the top: on a shared machine every figure is an upper bound.
 set -euo pipefail
+# A short OpenMP spin at barriers unless the caller chose (experiments/src/openmp_wait.hpp).
+[[ -n ${OMP_WAIT_POLICY:-} || -n ${GOMP_SPINCOUNT:-} ]] || export GOMP_SPINCOUNT=1000
 
 BUILD=${1:?usage: run.sh BUILD_DIR [OUT_DIR]}
 OUT=${2:-/tmp/mpslab_bench}
@@ -135,7 +137,7 @@ if [[ $SKIP != *instructions* ]]; then
       shift 2
       fresh_folder "$name"
       OMP_NUM_THREADS=$threads GOMP_SPINCOUNT=1000 nice valgrind --tool=callgrind \
-        --toggle-collect='mpslab::MpsStep::advance*' --toggle-collect='mpslab::SoilCoupling::advance*' \
+        --toggle-collect='mpslab::Simulation::advance*' \
         --callgrind-out-file="$OUT/$name.callgrind" "$MPSLAB" run "$@" --out "$OUT/$name" \
         --set output.progress=false >"$OUT/$name.log" 2>&1 || echo "# run $name failed (see $OUT/$name.log)"
     }

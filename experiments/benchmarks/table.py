@@ -177,8 +177,8 @@ def instructions_run(cloud):
 
 counted = {cloud: instructions_run(cloud) for _, cloud in sizes}
 if any(counted.values()):
-    print("\n## Instructions per particle-step (callgrind, counted in the step loop only: MpsStep::advance and "
-          "SoilCoupling::advance; the clouds, policies and 0.05 s of the particle-sizes part, 1 thread)\n")
+    print("\n## Instructions per particle-step (callgrind, counted in the step loop only: "
+          "Simulation::advance; the clouds, policies and 0.05 s of the particle-sizes part, 1 thread)\n")
     print("| cloud | particles | steps | instructions per particle-step | vs uniform-group | vs water only | "
           "PPE iterations |")
     print("|---|---|---|---|---|---|---|")

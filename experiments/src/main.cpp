@@ -11,7 +11,6 @@
 // No exception leaves main: one handler at the top turns any into a message and exit code 3.
 #include "experiments/src/build_info.hpp"
 #include "experiments/src/commands.hpp"
-#include "experiments/src/openmp_wait.hpp"
 #include "experiments/src/operators_command.hpp"
 
 #include <CLI/CLI.hpp>
@@ -24,7 +23,6 @@ namespace {
 
 int run_main(int argc, char** argv) {
   using namespace mpslab;
-  prefer_short_openmp_spin(argv);
   CLI::App app{"mpslab: a testbed for MPS / EMPS particle methods, DEM soil and linear solvers"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", [] {

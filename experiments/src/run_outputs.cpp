@@ -1,5 +1,7 @@
 #include "experiments/src/run_outputs.hpp"
 
+#include "experiments/src/dam_break_validation.hpp"
+#include "experiments/src/metrics.hpp"
 #include "linear_solvers/matrix_market.hpp"
 
 #include <fmt/format.h>
@@ -27,6 +29,41 @@ std::vector<std::string> series_columns(const RunConfig& config) {
   for (const auto& p : config.probes)
     columns.push_back("p_" + p.name);
   return columns;
+}
+
+std::vector<double> series_row(const RunConfig& config, const ParticleCloud<2>& cloud,
+                               const SoilCoupling& soil, const StepReport& last,
+                               std::size_t escaped, double t, double dt) {
+  const double l0 = config.particles.l0, re = config.policies.re_n * l0;
+  std::vector<double> row{t,
+                          dt,
+                          front_position(cloud, l0),
+                          kinetic_energy(cloud, ParticleKind::fluid),
+                          soil.kinetic_energy(),
+                          static_cast<double>(last.solve.iterations),
+                          last.solve.relative_residual,
+                          static_cast<double>(last.unknowns),
+                          static_cast<double>(last.surface),
+                          static_cast<double>(cloud.count(ParticleKind::fluid)),
+                          static_cast<double>(escaped),
+                          isolated_fluid_fraction(cloud, re),
+                          soil.water_force().y(),
+                          residual_height(cloud, l0)};
+  for (const auto& p : config.probes)
+    row.push_back(probe_pressure(cloud, Vec<2>(p.x, p.y), re, l0));
+  return row;
+}
+
+void write_due_snapshots(SnapshotWriter& snapshots, const std::vector<double>& times,
+                         std::size_t& next, const ParticleCloud<2>& cloud, const MpsStep& step,
+                         double t) {
+  while (next < times.size() && times[next] <= t + 1e-9) {
+    std::vector<double> surface(cloud.size(), NAN); // NaN before the first free-surface test
+    if (step.surface().size() == cloud.size())
+      surface.assign(step.surface().begin(), step.surface().end());
+    snapshots.write(cloud, t, {{"free_surface", surface}});
+    ++next;
+  }
 }
 
 std::vector<double> snapshot_times(const OutputConfig& output, double end) {

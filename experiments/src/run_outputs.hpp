@@ -15,6 +15,14 @@ namespace mpslab {
 
 // The columns of timeseries.csv, the probes' pressures last.
 std::vector<std::string> series_columns(const RunConfig& config);
+// One row of timeseries.csv at time t after a step of dt (series_columns' order).
+std::vector<double> series_row(const RunConfig& config, const ParticleCloud<2>& cloud,
+                               const SoilCoupling& soil, const StepReport& last,
+                               std::size_t escaped, double t, double dt);
+// Writes the snapshots due by time t (those of `times` from index `next` on), advancing `next`.
+void write_due_snapshots(SnapshotWriter& snapshots, const std::vector<double>& times,
+                         std::size_t& next, const ParticleCloud<2>& cloud, const MpsStep& step,
+                         double t);
 
 // The listed snapshot times and those of the interval (bounded in number by the config checks),
 // sorted, without repeats.

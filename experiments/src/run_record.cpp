@@ -105,7 +105,7 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
       {"assembly", ph.assembly},
       {"solve", ph.solve},
       {"correction", ph.correction},
-      {"dem", soil.dem_seconds()},
+      {"dem", t.soil_s},
       {"output", t.output_s},
       {"step_loop", t.step_loop_s},
       {"us_per_particle_step",

@@ -35,6 +35,7 @@ struct RunTotals {
   double output_s;
   double particle_steps;
   double initial_fluid_area;
+  double soil_s; // wall time in the soil integrator
 };
 
 class RunRecord {

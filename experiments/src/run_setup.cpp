@@ -25,9 +25,11 @@ void load_checkpoint(const RunConfig& config, const std::string& folder, RunSetu
   try {
     in.get(s.series_bytes);
     in.get(s.series_hash);
-    loop_fields(in, s.loop, s.last);
-    load_cloud(in, s.cloud);
-    s.step->load(in);
+    double time = 0.0;
+    long steps = 0;
+    loop_fields(in, time, steps, s.loop, s.last);
+    load_cloud(in, s.simulation->cloud());
+    s.simulation->step().load(in);
     s.record->load(in);
     s.soil->load(in, folder);
     in.get(s.snapshot_entries);
@@ -36,6 +38,7 @@ void load_checkpoint(const RunConfig& config, const std::string& folder, RunSetu
       throw std::runtime_error("a hash for every snapshot expected");
     if (!in.done())
       throw std::runtime_error(fmt::format("{} bytes left over after the state", in.remaining()));
+    s.simulation->set_clock(time, steps);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -101,9 +104,11 @@ void prepare(const RunConfig& config, const std::string& folder, const RunOption
       wall_layer_count(config.geometry, config.policies.re_lap) * config.particles.l0;
   s.settings = mps_settings(config, wall_thickness);
   check_petsc_options(config, s.settings.solver);
-  s.soil = std::make_unique<SoilCoupling>(config, s.cloud); // validates the soil
+  s.time_step = {config.time.adaptive, config.time.courant, config.time.dt_max, config.time.dt};
+  s.integrator = make_soil_integrator(config, s.cloud); // validates the soil
+  s.soil = std::make_unique<SoilCoupling>(config, s.cloud, s.integrator.get());
   if (s.from_checkpoint) {
-    s.step = std::make_unique<MpsStep>(s.settings, s.cloud);
+    make_simulation(s);
     load_checkpoint(config, folder, s);
   } else {
     // Validates the policies against the particles; the run's step is made after the settling.
@@ -138,6 +143,32 @@ void as_input_error(const RunConfig& config, Check&& check) {
 
 } // namespace
 
+void save_run_checkpoint(const std::string& folder, const RunConfig& config,
+                         TimeSeriesWriter& series, const Simulation& simulation,
+                         const LoopState& loop, const StepReport& last, const RunRecord& record,
+                         SoilCoupling& soil, const SnapshotWriter& snapshots) {
+  StateWriter out;
+  out.put(series.bytes_written());
+  out.put(series.hash());
+  double time = simulation.time();
+  long steps = simulation.steps();
+  LoopState loop_copy = loop;
+  StepReport last_copy = last;
+  loop_fields(out, time, steps, loop_copy, last_copy);
+  save_cloud(out, simulation.cloud());
+  simulation.step().save(out);
+  record.save(out);
+  soil.save(out);
+  out.put(snapshots.entries());
+  out.put(snapshots.hashes());
+  write_checkpoint(folder + "/checkpoint.bin", config, out);
+}
+
+void make_simulation(RunSetup& setup) {
+  setup.simulation = std::make_unique<Simulation>(std::move(setup.cloud), setup.settings,
+                                                  setup.time_step, std::move(setup.integrator));
+}
+
 RunSetup prepare_run(const RunConfig& config, const std::string& folder,
                      const RunOptions& options) {
   RunSetup s;
@@ -148,7 +179,7 @@ RunSetup prepare_run(const RunConfig& config, const std::string& folder,
 void check_run_inputs(const RunConfig& config, std::uint64_t max_memory) {
   as_input_error(config, [&] {
     ParticleCloud<2> cloud = checked_cloud(config, max_memory);
-    const SoilCoupling soil(config, cloud); // validates the soil
+    make_soil_integrator(config, cloud); // validates the soil
   });
 }
 

@@ -6,9 +6,10 @@
 #pragma once
 
 #include "experiments/src/config.hpp"
+#include "experiments/src/output_files.hpp"
 #include "experiments/src/run_record.hpp"
 #include "experiments/src/soil_coupling.hpp"
-#include "methods/mps_step.hpp"
+#include "methods/simulation.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -24,10 +25,9 @@ struct RunOptions {
   std::uint64_t max_memory = 0; // bytes a run may need; 0 = the memory available
 };
 
-// What the step loop carries from one step to the next (all of it goes into a checkpoint).
+// What the step loop carries from one step to the next besides the simulation's clock (all of it
+// goes into a checkpoint).
 struct LoopState {
-  double t = 0.0;
-  long steps = 0;
   long next_row = 0;
   std::size_t next_snapshot = 0;
   std::size_t escaped = 0;
@@ -37,22 +37,26 @@ struct LoopState {
   bool dumped = false; // the PPE system was written (solver.dump_time)
 };
 
-// The loop state and the last step's figures (the next time-series row shows them), saved and
-// loaded alike.
+// The simulation's clock, the loop state and the last step's figures (the next time-series row
+// shows them), saved and loaded alike.
 template <class Archive, class Loop, class Report>
-void loop_fields(Archive& a, Loop& loop, Report& last) {
-  a.io(loop.t, loop.steps, loop.next_row, loop.next_snapshot, loop.escaped, loop.wall_reflections,
+void loop_fields(Archive& a, double& time, long& steps, Loop& loop, Report& last) {
+  a.io(time, steps, loop.next_row, loop.next_snapshot, loop.escaped, loop.wall_reflections,
        loop.particle_steps, loop.initial_area, loop.dumped);
   a.io(last.solve.iterations, last.solve.relative_residual, last.unknowns, last.surface);
 }
 
 struct RunSetup {
   bool from_checkpoint = false; // false: a new run, or a resume of a run stopped before any output
+  // A new run's particles and soil integrator until the dry settling; then moved into `simulation`.
   ParticleCloud<2> cloud;
+  std::unique_ptr<SoilIntegrator> integrator;
   MpsSettings settings;
+  TimeStepSettings time_step;
   std::unique_ptr<RunRecord> record;
   std::unique_ptr<SoilCoupling> soil;
-  std::unique_ptr<MpsStep> step; // from a checkpoint: loaded; a new run makes it after settling
+  std::unique_ptr<Simulation> simulation; // from a checkpoint: loaded; a new run makes it after
+                                          // settling (make_simulation)
   LoopState loop;
   StepReport last;
   std::uintmax_t series_bytes = 0;
@@ -60,6 +64,16 @@ struct RunSetup {
   std::vector<std::pair<double, std::string>> snapshot_entries;
   std::vector<std::uint64_t> snapshot_hashes;
 };
+
+// Moves the setup's particles and soil integrator into its simulation.
+void make_simulation(RunSetup& setup);
+
+// Writes <folder>/checkpoint.bin: what load_checkpoint (prepare_run with --resume) reads back, in
+// the same order.
+void save_run_checkpoint(const std::string& folder, const RunConfig& config,
+                         TimeSeriesWriter& series, const Simulation& simulation,
+                         const LoopState& loop, const StepReport& last, const RunRecord& record,
+                         SoilCoupling& soil, const SnapshotWriter& snapshots);
 
 RunSetup prepare_run(const RunConfig& config, const std::string& folder, const RunOptions& options);
 

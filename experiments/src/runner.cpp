@@ -1,17 +1,13 @@
 #include "experiments/src/runner.hpp"
 
 #include "experiments/src/checkpoint.hpp"
-#include "experiments/src/dam_break_validation.hpp"
-#include "experiments/src/metrics.hpp"
 #include "experiments/src/output_files.hpp"
-#include "experiments/src/output_step.hpp"
 #include "experiments/src/progress.hpp"
 #include "experiments/src/run_folder.hpp"
 #include "experiments/src/run_outputs.hpp"
 #include "experiments/src/run_setup.hpp"
 #include "experiments/src/stop_signals.hpp"
 #include "experiments/src/thread_alternation.hpp"
-#include "methods/time_step.hpp"
 #include "operators/alpha_shape.hpp"
 
 #include <fmt/format.h>
@@ -90,7 +86,6 @@ namespace {
 RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup& s,
                    Clock::time_point start) {
   const double l0 = config.particles.l0;
-  ParticleCloud<2>& cloud = s.cloud;
   RunRecord& record = *s.record;
   SoilCoupling& soil = *s.soil;
   LoopState& loop = s.loop;
@@ -98,13 +93,15 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   if (s.from_checkpoint) {
     soil.reopen();
   } else {
-    if (!soil.start(config, cloud, folder, stop_flag()))
+    if (!soil.start(config, s.cloud, folder, stop_flag()))
       return interrupted(folder, "during the dry settling, before any output");
     if (stop_requested())
       return interrupted(folder, "during start-up, before any output");
-    s.step = std::make_unique<MpsStep>(s.settings, cloud);
+    make_simulation(s);
   }
-  MpsStep& step = *s.step;
+  Simulation& simulation = *s.simulation;
+  ParticleCloud<2>& cloud = simulation.cloud();
+  MpsStep& step = simulation.step();
   record.describe_solver(step);
   for (const double at : config.output.snapshot_times)
     if (at > config.time.end + 1e-12 && !s.from_checkpoint)
@@ -122,55 +119,20 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   double output_seconds = 0.0;
 
   auto write_row = [&](double t, double dt) {
-    std::vector<double> row{t,
-                            dt,
-                            front_position(cloud, l0),
-                            kinetic_energy(cloud, ParticleKind::fluid),
-                            soil.kinetic_energy(),
-                            static_cast<double>(last.solve.iterations),
-                            last.solve.relative_residual,
-                            static_cast<double>(last.unknowns),
-                            static_cast<double>(last.surface),
-                            static_cast<double>(cloud.count(ParticleKind::fluid)),
-                            static_cast<double>(loop.escaped),
-                            isolated_fluid_fraction(cloud, config.policies.re_n * l0),
-                            soil.water_force().y(),
-                            residual_height(cloud, l0)};
-    for (const auto& p : config.probes)
-      row.push_back(probe_pressure(cloud, Vec<2>(p.x, p.y), config.policies.re_n * l0, l0));
+    const std::vector<double> row = series_row(config, cloud, soil, last, loop.escaped, t, dt);
     series.write(row);
     record.add_row(row);
     soil.write_records(t);
   };
   auto due_snapshots = [&](double t) {
     const auto t0 = Clock::now();
-    while (loop.next_snapshot < snapshot_at.size() && snapshot_at[loop.next_snapshot] <= t + 1e-9) {
-      std::vector<double> surface(cloud.size(), NAN); // NaN before the first free-surface test
-      if (step.surface().size() == cloud.size())
-        surface.assign(step.surface().begin(), step.surface().end());
-      snapshots.write(cloud, t, {{"free_surface", surface}});
-      ++loop.next_snapshot;
-    }
+    write_due_snapshots(snapshots, snapshot_at, loop.next_snapshot, cloud, step, t);
     output_seconds += seconds_since(t0);
   };
 
-  double& t = loop.t;
-  long& steps = loop.steps;
-  TimeStepSettings ts{config.time.adaptive, config.time.courant, config.time.dt_max,
-                      config.time.dt};
   Progress progress(config.output.progress, config.time.end);
   auto save_checkpoint = [&] {
-    StateWriter out;
-    out.put(series.bytes_written());
-    out.put(series.hash());
-    loop_fields(out, loop, last);
-    save_cloud(out, cloud);
-    step.save(out);
-    record.save(out);
-    soil.save(out);
-    out.put(snapshots.entries());
-    out.put(snapshots.hashes());
-    write_checkpoint(folder + "/checkpoint.bin", config, out);
+    save_run_checkpoint(folder, config, series, simulation, loop, last, record, soil, snapshots);
   };
   if (s.from_checkpoint) {
     snapshots.restore(s.snapshot_entries, s.snapshot_hashes);
@@ -188,30 +150,29 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   ParticleCloud<2> last_good = cloud;
   RunOutcome outcome{0, folder, ""};
   try {
-    while (t < config.time.end - 1e-12 &&
-           (config.time.max_steps == 0 || steps < config.time.max_steps)) {
-      double dt = next_time_step<2>(ts, cloud.velocity, l0);
+    while (simulation.time() < config.time.end - 1e-12 &&
+           (config.time.max_steps == 0 || simulation.steps() < config.time.max_steps)) {
       double target = std::min(config.time.end, loop.next_row * interval);
       if (loop.next_snapshot < snapshot_at.size())
         target = std::min(target, snapshot_at[loop.next_snapshot]);
-      if (target - t > 1e-12)
-        dt = step_to_output(dt, target - t);
+      const double dt = simulation.next_time_step(target);
       last_good = cloud;
       loop.particle_steps += static_cast<double>(cloud.size());
-      alternation.begin_step(steps, step.times());
-      last = step.advance(cloud, dt, steps, t);
-      soil.advance(cloud, step, dt);
-      alternation.end_step(steps, static_cast<double>(cloud.size()), step.times());
-      if (config.solver.dump_time >= 0 && !loop.dumped &&
-          t + dt >= config.solver.dump_time - 1e-12) {
+      const long step_index = simulation.steps();
+      alternation.begin_step(step_index, step.times());
+      const double soil_time = simulation.soil() ? simulation.soil()->time() : 0.0;
+      last = simulation.advance(dt);
+      soil.record_step(soil_time, dt);
+      alternation.end_step(step_index, static_cast<double>(cloud.size()), step.times());
+      const double t = simulation.time();
+      const long steps = simulation.steps();
+      if (config.solver.dump_time >= 0 && !loop.dumped && t >= config.solver.dump_time - 1e-12) {
         dump_ppe_system(folder, step);
         loop.dumped = true;
       }
       loop.escaped += last.escaped;
       loop.wall_reflections += last.wall_reflections;
       record.add_step(last, dt);
-      t += dt;
-      ++steps;
       if (!last.solve.converged)
         record.warn(fmt::format("step {} t = {:.6g} s: PPE not converged (residual {:.3g})", steps,
                                 t, last.solve.relative_residual));
@@ -243,7 +204,7 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   } catch (const std::exception& fault) {
     outcome = {3, folder, fault.what()};
     try {
-      snapshots.write(last_good, t, {});
+      snapshots.write(last_good, simulation.time(), {});
     } catch (const std::exception& e) {
       outcome.message +=
           fmt::format(" (and the last good state could not be written: {})", e.what());
@@ -253,12 +214,13 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   alternation.finish();
   const double loop_seconds = seconds_since(loop_start) - output_seconds;
   if (outcome.exit_code == 0 && (snapshot_at.empty() || loop.next_snapshot < snapshot_at.size()))
-    due_snapshots(t);
+    due_snapshots(simulation.time());
   close_outputs(series, soil, outcome);
   step.release_work_memory(); // the final alpha shape must not add to the peak memory of a step
   record.finish(cloud, step, soil,
-                {t, steps, loop.escaped, loop.wall_reflections, seconds_since(start), loop_seconds,
-                 output_seconds, loop.particle_steps, loop.initial_area});
+                {simulation.time(), simulation.steps(), loop.escaped, loop.wall_reflections,
+                 seconds_since(start), loop_seconds, output_seconds, loop.particle_steps,
+                 loop.initial_area, simulation.soil_seconds()});
   record.add_timing("alternating", alternation.summary());
   record.write_summary(folder + "/summary.json", outcome.exit_code == 0 ? "completed" : "failed",
                        outcome.message);

@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include <cerrno>
-#include <chrono>
 #include <filesystem>
 
 namespace mpslab {
@@ -61,12 +60,21 @@ void check_clear_of_water(const ParticleCloud<2>& cloud) {
   }
 }
 
-SoilCoupling::SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud) {
+std::unique_ptr<SoilIntegrator> make_soil_integrator(const RunConfig& config,
+                                                     const ParticleCloud<2>& cloud) {
   if (cloud.count(ParticleKind::soil) == 0)
+    return nullptr;
+  auto integrator = std::make_unique<SoilIntegrator>(cloud, dem_parameters(config.dem),
+                                                     config.geometry.tank_width);
+  integrator->hold_fixed(config.soil.fixed);
+  return integrator;
+}
+
+SoilCoupling::SoilCoupling(const RunConfig& config, const ParticleCloud<2>& cloud,
+                           SoilIntegrator* integrator)
+    : integrator_(integrator) {
+  if (!integrator_)
     return;
-  integrator_ = std::make_unique<SoilIntegrator>(cloud, dem_parameters(config.dem),
-                                                 config.geometry.tank_width);
-  integrator_->hold_fixed(config.soil.fixed);
   gravity_ = config.gravity;
   late_from_ = 0.5 * config.time.end;
   for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -157,14 +165,11 @@ void SoilCoupling::close() {
   check_csv("write failed on close, the file is incomplete");
 }
 
-void SoilCoupling::advance(ParticleCloud<2>& cloud, const MpsStep& step, double dt) {
+void SoilCoupling::record_step(double soil_time_before, double dt) {
   if (!integrator_)
     return;
-  const auto start = std::chrono::steady_clock::now();
-  const double t_start = integrator_->time();
-  integrator_->advance(cloud, step.hydrodynamic_acceleration(), dt);
   advanced_ = true;
-  if (t_start >= late_from_ - 1e-12) {
+  if (soil_time_before >= late_from_ - 1e-12) {
     const double impulse = water_force().y() * dt;
     late_force_impulse_ += impulse;
     late_duration_ += dt;
@@ -175,7 +180,6 @@ void SoilCoupling::advance(ParticleCloud<2>& cloud, const MpsStep& step, double 
       block_impulse_ = block_duration_ = 0.0;
     }
   }
-  dem_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void SoilCoupling::write_records(double t) {

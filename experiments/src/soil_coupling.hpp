@@ -1,7 +1,7 @@
-// The MPS-DEM coupling of a run (Toyota & Kobayashi, eqs. 1-2; docs/method.md sections 3.5, 4-6):
-// the MPS step hands each soil particle its hydrodynamic acceleration, the soil integrator (DEM
-// contacts + rigid groups) alone moves the soil. Before the release the dry pile settles with DEM
-// alone; per-body records go to soil.csv.
+// The soil of a run (Toyota & Kobayashi, eqs. 1-2; docs/method.md sections 3.5, 4-6): the soil
+// integrator is made here and moved into the Simulation (methods/simulation.hpp), which couples it
+// to the MPS step. Before the release the dry pile settles with DEM alone; the soil's records
+// (soil.csv, the water's force on it, its travel) are kept here.
 #pragma once
 
 #include "experiments/src/config.hpp"
@@ -18,6 +18,10 @@ namespace mpslab {
 class RunRecord;
 
 DemParameters dem_parameters(const DemConfig& config);
+// The run's soil integrator on `cloud`, or null without soil particles. Validates the soil
+// (std::invalid_argument).
+std::unique_ptr<SoilIntegrator> make_soil_integrator(const RunConfig& config,
+                                                     const ParticleCloud<2>& cloud);
 // The dam's gate of the dry settling: x = geometry.column_width when the water column stands at the
 // left wall and the whole pile to its right, else 0 (none; SoilIntegrator::settle).
 double settling_gate(const RunConfig& config, const ParticleCloud<2>& cloud);
@@ -27,9 +31,9 @@ void check_clear_of_water(const ParticleCloud<2>& cloud);
 
 class SoilCoupling {
 public:
-  // No soil particles: inactive. Otherwise validates the soil (std::invalid_argument) and touches
-  // no file.
-  SoilCoupling(const RunConfig& config, ParticleCloud<2>& cloud);
+  // The records of `integrator` (made by make_soil_integrator on `cloud`, owned by the run's
+  // Simulation); null: inactive. Touches no file.
+  SoilCoupling(const RunConfig& config, const ParticleCloud<2>& cloud, SoilIntegrator* integrator);
   // A new run: settles the dry pile and starts <folder>/soil.csv. Returns false when *stop became
   // set during the settling (the run is then to be stopped, nothing else written).
   bool start(const RunConfig& config, ParticleCloud<2>& cloud, const std::string& folder,
@@ -44,11 +48,12 @@ public:
   void close();
 
   bool active() const { return integrator_ != nullptr; }
-  void advance(ParticleCloud<2>& cloud, const MpsStep& step, double dt);
+  // After a step of dt that began at the soil integrator's time `soil_time_before`: the water's
+  // force of that step enters the late-half statistics.
+  void record_step(double soil_time_before, double dt);
   void write_records(double t);
   double kinetic_energy() const { return integrator_ ? integrator_->kinetic_energy() : NAN; }
-  const SoilIntegrator* integrator() const { return integrator_.get(); }
-  double dem_seconds() const { return dem_seconds_; }
+  const SoilIntegrator* integrator() const { return integrator_; }
   // Distance between the soil's mass centroid now and at the release (after settling), m.
   double centroid_travel() const;
   // The force the water puts on all soil bodies in the last step, sum m_k (a_h,k - g) [N/m]: the
@@ -69,13 +74,13 @@ public:
   double displaced_volume() const { return displaced_volume_; }
 
 private:
-  std::unique_ptr<SoilIntegrator> integrator_;
+  SoilIntegrator* integrator_ = nullptr;
   std::ofstream csv_;
   std::string csv_path_;
   std::uintmax_t csv_bytes_ = 0; // soil.csv's length in the checkpoint being resumed
   std::uint64_t csv_hash_ = 0;   // FNV-1a of what soil.csv holds (hashing.hpp)
   void check_csv(const char* what);
-  double dem_seconds_ = 0.0, displaced_volume_ = 0.0, gravity_ = 0.0;
+  double displaced_volume_ = 0.0, gravity_ = 0.0;
   bool advanced_ = false; // a step has handed the soil its load
   double late_from_ = 0.0, late_force_impulse_ = 0.0, late_duration_ = 0.0;
   static constexpr double block_length_ = 0.05; // s

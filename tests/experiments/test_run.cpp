@@ -41,7 +41,7 @@ TEST_CASE("a water run writes a complete run folder", "[run]") {
   CHECK(pairs > 10.0);
   CHECK(pairs < 31.0);
   CHECK(s["build"]["build_type"].is_string());
-  CHECK_FALSE(s["build"]["openmp_wait"].get<std::string>().empty()); // who chose the wait policy
+  CHECK_FALSE(s["build"]["openmp_wait"].get<std::string>().empty()); // the wait policy of the run
   CHECK(fs::exists(folder / "resolved.toml"));
   // The time series: header, rows at the interval, NaN for soil without soil.
   std::ifstream csv(folder / "timeseries.csv");

@@ -1,6 +1,6 @@
-// The step to the next output time (experiments/src/output_step.hpp): no sliver before an output
+// The step to the next output time (methods/output_step.hpp): no sliver before an output
 // time, and plain clipping, bit for bit, where the step divides the interval.
-#include "experiments/src/output_step.hpp"
+#include "methods/output_step.hpp"
 
 #include <catch2/catch.hpp>
 
