@@ -24,6 +24,8 @@ from run_figures import case_end, case_figures, fmt, header  # noqa: E402
 from runs_common import WATER_LABELS, case_description, cell_label  # noqa: E402
 
 THRESHOLDS = (("relative", "1 % of peak"), ("absolute", "%g J/m" % ABSOLUTE_THRESHOLD))
+CLAIM_NAMES = ["groups settle sooner (%s): restricted mean, groups - grains (s)" % label for _, label in THRESHOLDS] + [
+    "grains move more smoothly: roughness, grains - groups", "grains are cheaper per run: wall time, grains / groups"]
 
 
 def pairs(case, cells):
@@ -65,20 +67,24 @@ def claim_results(case, cells, end):
     results = []
     for title, g_name, h_name in pairs(case, cells):
         grains, groups = runs[g_name], runs[h_name]
+        dead = [n for n, rs in ((g_name, grains), (h_name, groups)) if not any(r["ok"] for r in rs)]
+        if dead:
+            nan = float("nan")
+            note = "not measured: every run of %s failed" % " and ".join(dead)
+            results.append((title, g_name, h_name, [(c, nan, nan, nan, nan, note) for c in CLAIM_NAMES]))
+            continue
         rows = []
         for key, label in THRESHOLDS:
             e, lo, hi, p = compare([r[key] for r in groups], [r[key] for r in grains], rmst_difference)
-            rows.append(("groups settle sooner (%s): restricted mean, groups - grains (s)" % label, e, lo, hi, p,
-                         verdict(e, lo, hi, p)))
+            rows.append((CLAIM_NAMES[len(rows)], e, lo, hi, p, verdict(e, lo, hi, p)))
         x = [r["roughness"] for r in grains if np.isfinite(r["roughness"])]
         y = [r["roughness"] for r in groups if np.isfinite(r["roughness"])]
         e, lo, hi, p = compare(x, y, median_difference)
-        rows.append(("grains move more smoothly: roughness, grains - groups", e, lo, hi, p, verdict(e, lo, hi, p)))
+        rows.append((CLAIM_NAMES[2], e, lo, hi, p, verdict(e, lo, hi, p)))
         x = [r["wall_time_s"] for r in grains if r["ok"]]
         y = [r["wall_time_s"] for r in groups if r["ok"]]
         e, lo, hi, p = compare(x, y, log_ratio)
-        rows.append(("grains are cheaper per run: wall time, grains / groups", np.exp(e), np.exp(lo), np.exp(hi), p,
-                     verdict(e, lo, hi, p)))
+        rows.append((CLAIM_NAMES[3], np.exp(e), np.exp(lo), np.exp(hi), p, verdict(e, lo, hi, p)))
         results.append((title, g_name, h_name, rows))
     return results
 
@@ -155,8 +161,10 @@ def plot(cells, end, path):
             for name, cell, rs in cells:
                 if cell.get("water_model", "") != water and not (water == "seed" and name == "grains_emps"):
                     continue
-                t, s = kaplan_meier([r[key][0] for r in rs], [r[key][1] for r in rs])
-                ax.step(np.append(t, end), np.append(s, s[-1]), where="post",
+                times = [r[key][0] for r in rs]
+                t, s = kaplan_meier(times, [r[key][1] for r in rs])
+                last = max(times)  # the curve ends with the last run observed (a failed run leaves early)
+                ax.step(np.append(t[t <= last], last), np.append(s[t <= last], s[t <= last][-1]), where="post",
                         label="%s (N = %d, %d failed)" % (cell_label(name, cell), len(rs),
                                                           sum(not r["ok"] for r in rs)))
             ax.set_title("%s; threshold %s" % (WATER_LABELS.get(water, water or "cells"), title), fontsize=8)

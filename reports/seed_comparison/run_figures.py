@@ -89,8 +89,8 @@ def fmt(x, digits=3):
         return x
     if x is None or not math.isfinite(x):
         return "-"
-    if isinstance(x, int) or (x == int(x) and abs(x) >= 100):
-        return "%d" % x
+    if isinstance(x, int) or abs(x) >= 1000 or (x == int(x) and abs(x) >= 100):
+        return "%d" % round(x)
     return "%.*g" % (digits, x)
 
 
@@ -108,4 +108,18 @@ def header(case, cells, what):
                 ", ".join("`%s`" % b for b in builds) or "none", scripts,
                 datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M"),
                 case.get("command", "?"), case.get("case", "?"), case.get("ensemble", "?"), case.get("end_s", "?"),
-                (", settings " + ", ".join("`%s`" % s for s in case["sets"])) if case.get("sets") else "")]
+                (", settings " + ", ".join("`%s`" % s for s in case["sets"])) if case.get("sets") else "")] + \
+        incomplete(case, cells)
+
+
+def incomplete(case, cells):
+    """A warning line when the case has fewer runs than its design asks for, else nothing."""
+    planned = int(case.get("ensemble", 0)) * len(case.get("cells", []))
+    done = sum(len(runs) for _, _, runs in cells)
+    if not planned or done >= planned:
+        return []
+    per_cell = sorted({len(runs) for _, _, runs in cells})
+    return ["", "**Incomplete: %d of the design's %d runs are done (%s per cell); every figure here is over the runs "
+            "done; `experiments/seed_comparison/run --design %s` resumes the design.**" % (
+                done, planned, "-".join(str(n) for n in (per_cell[0], per_cell[-1])) if len(per_cell) > 1
+                else str(per_cell[0]), case.get("design", "full"))]
