@@ -3,7 +3,7 @@
 //   particle (default, Koshizuka & Oka 1996): p_i = 0 on every surface particle; the surface
 //     particle is not an unknown. The water's surface lies half a diameter above the top particles'
 //     centres (the hydrostatic experiment's H_eff), so this puts p = 0 half a spacing too low: a
-//     still tank reads rho g L/2 low everywhere (-1.3 % at the issue-5 probe, l0 = 5 mm).
+//     still tank reads rho g L/2 low everywhere (-1.3 % at the hydrostatic probe, l0 = 5 mm).
 //   interface: p = 0 half a diameter d_i = L_i / 2 outside the surface particle, along its outward
 //     normal, imposed through ghost values as in the symmetric ghost-fluid discretisation of
 //     Gibou, Fedkiw, Cheng & Kang (2002, "A second-order-accurate symmetric discretization of the
