@@ -38,6 +38,22 @@ def main():
         "statistics), `factorial.md` (which factor moves each metric), `snapshots_seed_pair.png`, "
         "`snapshots_same_water.png`, `soil_energy.png`, `kaplan_meier.png`, `cost.png`."]
     results = claim_results(case, cells, end)
+    lines += ["", "## Verdicts", "", "| claim | the seed's pair | the same-water pair | the other pairs: supported / "
+              "contradicted / not resolved / not measured |", "|---|---|---|---|"]
+    for heading, key in CLAIMS:
+        by_pair, others = {}, []
+        for title, _, _, rows in results:
+            verdicts = [v for c, _, _, _, _, v in rows if c.startswith(key)]
+            if title in ("the seed's pair", "the same-water pair"):
+                by_pair[title] = ", ".join(verdicts)
+            else:
+                others += verdicts
+        counts = [sum(v.startswith(w) for v in others) for w in ("supported", "contradicted", "not resolved",
+                                                                  "not measured")]
+        lines.append("| %s | %s | %s | %s |" % (heading, by_pair.get("the seed's pair", "-"),
+                                              by_pair.get("the same-water pair", "-"),
+                                              " / ".join(str(c) for c in counts)))
+    lines += ["", "Settle times at two thresholds (1 % of the run's own peak, then 1e-3 J/m): two verdicts a pair."]
     for heading, key in CLAIMS:
         lines += ["", "## %s" % heading, "", "| pair | measure | effect [95 % interval] | p | verdict |",
                   "|---|---|---|---|---|"]
