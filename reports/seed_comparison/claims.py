@@ -11,7 +11,6 @@
 #      and E_0.1s its 0.1 s centred mean; grains minus groups of the medians; negative supports the claim.
 #   3. Grains are cheaper per run: the ratio of the median wall times, grains / groups; below 1 supports the claim.
 # Roughness and cost use the completed runs; failed runs are counted in every table.
-import argparse
 import sys
 from pathlib import Path
 
@@ -20,8 +19,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ensemble_statistics import (ABSOLUTE_THRESHOLD, HOLD, compare, kaplan_meier, km_median,  # noqa: E402
                                  median_iqr, restricted_mean)
-from run_figures import case_end, case_figures, fmt, header  # noqa: E402
-from runs_common import WATER_LABELS, case_description, cell_label  # noqa: E402
+from run_figures import case_end, fmt, header, open_case  # noqa: E402
+from runs_common import WATER_LABELS, cell_label  # noqa: E402
 
 THRESHOLDS = (("relative", "1 % of peak"), ("absolute", "%g J/m" % ABSOLUTE_THRESHOLD))
 CLAIM_NAMES = ["groups settle sooner (%s): restricted mean, groups - grains (s)" % label for _, label in THRESHOLDS] + [
@@ -101,16 +100,8 @@ def verdict(effect, low, high, p):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", required=True)
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    case = case_description(a.runs)
-    end = case_end(a.runs)
-    cells = case_figures(a.runs)
-    if not cells:
-        print("claims: no runs in %s" % a.runs, file=sys.stderr)
-        return 1
+    runs_dir, case, cells, out = open_case("claims")
+    end = case_end(runs_dir)
     lines = header(case, cells, "Toyota & Kobayashi's claims, measured") + [
         "", "Settle time: the first time after which the soil kinetic energy, smoothed over 0.1 s, stays at or below "
         "the threshold to the end, counted only if it stays there %.1f s; otherwise the run is censored at its end "
@@ -141,8 +132,6 @@ def main():
               "the permutation-test p (10,000 relabellings) is below 0.05, contradicted when both say the opposite, and "
               "otherwise not resolved at this N. Wall times are from the runs' own sitting (two runs at a time on two "
               "cores, one thread each).", "", "Figure: kaplan_meier.png (the fraction of runs still moving)."]
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
     (out / "claims.md").write_text("\n".join(lines) + "\n")
     plot(cells, end, out / "kaplan_meier.png")
     print("wrote %s" % (out / "claims.md"))

@@ -11,7 +11,6 @@
 # The per-cell statistics: the restricted mean settle time at both thresholds (failed and unsettled runs censored), and
 # over the completed runs the median peak soil energy and median wall time (as ratios) and the median centroid travel
 # and roughness (as differences). Cells whose runs all failed are left out of the effects and named.
-import argparse
 import sys
 from pathlib import Path
 
@@ -19,8 +18,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ensemble_statistics import RNG_SEED, compare, restricted_mean  # noqa: E402
-from run_figures import case_end, case_figures, fmt, header  # noqa: E402
-from runs_common import WATER_LABELS, case_description  # noqa: E402
+from run_figures import case_end, fmt, header, open_case  # noqa: E402
+from runs_common import WATER_LABELS  # noqa: E402
 
 N_BOOT = 4000
 
@@ -106,15 +105,7 @@ def effects(cells):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", required=True)
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    case = case_description(a.runs)
-    cells = case_figures(a.runs)
-    if not cells:
-        print("factorial: no runs in %s" % a.runs, file=sys.stderr)
-        return 1
+    runs_dir, case, cells, out = open_case("factorial")
     runs = {name: rs for name, _, rs in cells}
     rng = np.random.default_rng(RNG_SEED)
     lines = header(case, cells, "Toyota & Kobayashi's comparison: which factor moves each metric")
@@ -125,7 +116,7 @@ def main():
     listed = effects(cells)
     if not listed:
         lines += ["", "No two cells of this case differ in one factor: no effect to estimate."]
-    for metric, stat, ratio in metrics(case_end(a.runs)):
+    for metric, stat, ratio in metrics(case_end(runs_dir)):
         lines += ["", "## %s" % metric, "", "| effect | %s | 95 %% interval | p |" % ("ratio" if ratio else "difference"),
                   "|---|---|---|---|"]
         ranked = []
@@ -140,8 +131,6 @@ def main():
                 ranked.append((abs(value), name))
         lines += ["", "Largest effect whose interval excludes no effect: %s." % (
             max(ranked)[1] if ranked else "none")]
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
     (out / "factorial.md").write_text("\n".join(lines) + "\n")
     print("wrote %s" % (out / "factorial.md"))
     return 0

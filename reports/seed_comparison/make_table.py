@@ -5,7 +5,6 @@
 # Settle times: Kaplan-Meier median and interquartile range of the time the soil comes to rest, failed runs and runs
 # still moving at the end censored (ensemble_statistics.py), at 1 % of the run's own peak and at 1e-3 J/m. The other
 # figures are medians over the completed runs; every run, failed or not, is counted.
-import argparse
 import csv
 import math
 import sys
@@ -13,8 +12,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ensemble_statistics import ABSOLUTE_THRESHOLD, km_quantile  # noqa: E402
-from run_figures import case_end, case_figures, fmt, header, median_of, quartiles_of  # noqa: E402
-from runs_common import case_description, cell_label  # noqa: E402
+from run_figures import case_end, fmt, header, median_of, open_case, quartiles_of  # noqa: E402
+from runs_common import cell_label  # noqa: E402
 
 COLUMNS = ["soil_model", "water_model", "group_density", "cell", "seed_cell", "runs", "failed",
            "settle_time_median_s", "settle_time_iqr_s", "censored", "settle_time_abs_median_s",
@@ -74,17 +73,7 @@ def csv_value(x):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", required=True, help="case folder: <runs>/<cell>/seed_<k>/")
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    case = case_description(a.runs)
-    cells = case_figures(a.runs)
-    if not cells:
-        print("make_table: no runs in %s" % a.runs, file=sys.stderr)
-        return 1
+    runs_dir, case, cells, out = open_case("make_table")
     seed_cells = set(case.get("seed_pair", []))
     rows = [cell_row(name, cell, runs, seed_cells) for name, cell, runs in cells]
     with open(out / "summary.csv", "w", newline="") as f:
@@ -100,7 +89,7 @@ def main():
                 w.writerow(dict(r, cell=name, settle_time_s=r["relative"][0], settled=r["relative"][1],
                                 settle_time_abs_s=r["absolute"][0], settled_abs=r["absolute"][1]))
 
-    end = case_end(a.runs)
+    end = case_end(runs_dir)
     lines = header(case, cells, "Toyota & Kobayashi's comparison: every cell") + [
         "", "| cell | runs (failed) | settle time 1 %%, KM median (IQR) s, censored | settle time %g J/m, KM median "
         "(IQR) s, censored | peak soil energy, median (IQR) J/m | centroid travel, median (IQR) m | particles | "

@@ -57,6 +57,24 @@ def run_figures(folder):
             "build": s.get("build", {}).get("git_revision", "")}
 
 
+def open_case(script):
+    """A report script's arguments (--runs CASE --out FOLDER) and what it reads: (runs folder, case description,
+    [(name, cell, [run figures])], the output folder, made); exits with 1 when the case has no runs."""
+    import argparse
+    import sys
+    ap = argparse.ArgumentParser(description="%s: reads the run folders of one seed-comparison case" % script)
+    ap.add_argument("--runs", required=True, help="case folder: <runs>/<cell>/seed_<k>/")
+    ap.add_argument("--out", required=True, help="report folder")
+    a = ap.parse_args()
+    cells = case_figures(a.runs)
+    if not cells:
+        print("%s: no runs in %s" % (script, a.runs), file=sys.stderr)
+        sys.exit(1)
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    return a.runs, case_description(a.runs), cells, out
+
+
 def case_figures(case_dir):
     """[(name, cell, [run figures])] of every cell of a case that has runs."""
     return [(name, cell, [run_figures(f) for f in cell_runs(case_dir, name)]) for name, cell in case_cells(case_dir)]

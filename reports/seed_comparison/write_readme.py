@@ -2,31 +2,22 @@
 # Fed by experiments/seed_comparison/run: reads the run folders of one case and writes README.md, the report's front
 # page: the design and its cost, and for each of Toyota & Kobayashi's three claims the verdict in every pair of cells
 # with its effect, interval and p-value (claims.py), and where the seed's two cells sit in the design (table.md).
-import argparse
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from claims import claim_results  # noqa: E402
 from make_table import cell_row  # noqa: E402
-from run_figures import case_end, case_figures, fmt, header  # noqa: E402
-from runs_common import case_description, cell_label  # noqa: E402
+from run_figures import case_end, fmt, header, open_case  # noqa: E402
+from runs_common import cell_label  # noqa: E402
 
 CLAIMS = [("Groups settle sooner", "groups settle sooner"), ("Grains move more smoothly", "grains move more smoothly"),
           ("Grains are cheaper per run", "grains are cheaper per run")]
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", required=True)
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args()
-    case = case_description(a.runs)
-    cells = case_figures(a.runs)
-    if not cells:
-        print("write_readme: no runs in %s" % a.runs, file=sys.stderr)
-        return 1
-    end = case_end(a.runs)
+    runs_dir, case, cells, out = open_case("write_readme")
+    end = case_end(runs_dir)
     total = sum(len(rs) for _, _, rs in cells)
     failed = sum(not r["ok"] for _, _, rs in cells for r in rs)
     core_seconds = sum(r["wall_time_s"] for _, _, rs in cells for r in rs if r["wall_time_s"] == r["wall_time_s"])
@@ -80,8 +71,6 @@ def main():
         lines += ["", "The other cells, and the effect of each factor with its interval: `table.md`, `factorial.md`."]
     lines += ["", "A claim is supported when its whole 95 % bootstrap interval lies on the claim's side and the "
               "permutation test gives p < 0.05, contradicted when both lie on the other side, not resolved otherwise."]
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
     (out / "README.md").write_text("\n".join(lines) + "\n")
     print("wrote %s" % (out / "README.md"))
     return 0
