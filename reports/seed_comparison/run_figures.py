@@ -118,8 +118,13 @@ def header(case, cells, what):
     import subprocess
     builds = case_builds(cells)
     here = Path(__file__).resolve().parent
-    scripts = subprocess.run(["git", "-C", str(here), "describe", "--always", "--dirty"], capture_output=True,
-                             text=True).stdout.strip() or "unknown"
+    # The scripts' revision, "-dirty" when a tracked file outside reports/ differs from it (the report being written
+    # changes files under reports/ itself).
+    git = ["git", "-C", str(here)]
+    scripts = subprocess.run(git + ["describe", "--always"], capture_output=True, text=True).stdout.strip()
+    changed = subprocess.run(git + ["status", "--porcelain", "--untracked-files=no", "--", ":/", ":(exclude):/reports"],
+                             capture_output=True, text=True).stdout.strip()
+    scripts = (scripts + ("-dirty" if changed else "")) if scripts else "unknown"
     return ["# %s" % what, "",
             "Build of the runs: %s; report scripts at `%s`. Written %s UTC by `%s` (case `%s`, N = %s per cell, "
             "end %s s%s)." % (
