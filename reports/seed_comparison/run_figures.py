@@ -122,7 +122,7 @@ def header(case, cells, what):
     # changes files under reports/ itself).
     git = ["git", "-C", str(here)]
     scripts = subprocess.run(git + ["describe", "--always"], capture_output=True, text=True).stdout.strip()
-    changed = subprocess.run(git + ["status", "--porcelain", "--untracked-files=no", "--", ":/", ":(exclude):/reports"],
+    changed = subprocess.run(git + ["status", "--porcelain", "--untracked-files=no", "--", ":(top)", ":(top,exclude)reports"],
                              capture_output=True, text=True).stdout.strip()
     scripts = (scripts + ("-dirty" if changed else "")) if scripts else "unknown"
     return ["# %s" % what, "",
