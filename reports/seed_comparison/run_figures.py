@@ -126,10 +126,10 @@ def header(case, cells, what):
                              capture_output=True, text=True).stdout.strip()
     scripts = (scripts + ("-dirty" if changed else "")) if scripts else "unknown"
     return ["# %s" % what, "",
-            "Build of the runs: %s; report scripts at `%s`. Written %s UTC by `%s` (case `%s`, N = %s per cell, "
+            "Build of the runs: %s; report scripts at `%s`. Written on %s by `%s` (case `%s`, N = %s per cell, "
             "end %s s%s)." % (
                 ", ".join("`%s`" % b for b in builds) or "none", scripts,
-                datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M"),
+                datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d"),
                 case.get("command", "?"), case.get("case", "?"), case.get("ensemble", "?"), case.get("end_s", "?"),
                 (", settings " + ", ".join("`%s`" % s for s in case["sets"])) if case.get("sets") else "")] + \
         incomplete(case, cells)
