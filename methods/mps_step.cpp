@@ -79,7 +79,8 @@ MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
                   std::any_of(cloud.kind.begin(), cloud.kind.end(),
                               [](ParticleKind k) { return k == ParticleKind::soil; })),
       solver_(make_linear_solver(settings.solver)) {
-  settings_.operators.neighbours.skin = 0.4 * settings_.operators.neighbours.l0;
+  settings_.operators.neighbours.skin =
+      settings_.neighbour_skin * settings_.operators.neighbours.l0;
   NeighbourParams exact = settings_.operators.neighbours;
   exact.skin = 0.0;
   if (const PolicyConflict conflict = policy_conflict(settings_); !conflict.key.empty())

@@ -57,6 +57,10 @@ struct MpsSettings {
   double soil_viscosity = 1e-6;  // nu_mix, any pair with a soil particle
   double gravity = 9.81;
   TankBounds tank;
+  // The neighbour list's skin, in l0: pairs are searched to re + skin and the list is kept until a
+  // particle has moved skin / 2. Any skin gives the same numbers (update_neighbours); a larger one
+  // searches less often and refreshes more pairs each step.
+  double neighbour_skin = 0.4;
 };
 
 // A combination of policies and solver that cannot work: the config key at fault and why. Checked

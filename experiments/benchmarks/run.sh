@@ -27,6 +27,12 @@
 #    same 0.05 s, 1 thread, two clouds at a time (about 4 minutes in all). A count, not a time: it does not
 #    move with the host, so it resolves the few-% differences between the clouds that timed runs on a
 #    shared machine cannot.
+# 6. The seed case with each model's own policies (experiments/seed_comparison/): the non-uniform grains
+#    (non_uniform.toml), the same at the groups' time step (dt_max = 2e-4 s), the size ratios 10 and 20, and the
+#    uniform groups (uniform_group.toml), BENCH_SEED_END s of flow after the dry settling (default 1.0),
+#    BENCH_SEED_REPEATS interleaved rounds (default 3) on 1 thread, then one run of the grains per round on 2
+#    threads with time.alternate_threads=10: us per particle-step, the phase split, the PPE iterations, the steps,
+#    and the cost per particle and simulated second, each against the groups'.
 # Always quote the load average printed at the top: on a shared machine every figure is an upper bound.
 set -euo pipefail
 # A short OpenMP spin at barriers unless the caller chose (experiments/src/openmp_wait.hpp).
@@ -42,6 +48,8 @@ SKIP=${BENCH_SKIP:-}
 SIZES_REPEATS=${BENCH_SIZES_REPEATS:-5}
 SIZES_SOLVER=${BENCH_SIZES_SOLVER:-pcg_symmetrised_mic}
 SIZES_FORMER_SOLVER=${BENCH_SIZES_FORMER_SOLVER:-eigen_bicgstab_ilut}
+SEED_END=${BENCH_SEED_END:-1.0}
+SEED_REPEATS=${BENCH_SEED_REPEATS:-3}
 PY=/usr/bin/python3
 mkdir -p "$OUT"
 cd "$ROOT"
@@ -164,8 +172,22 @@ if [[ $SKIP != *solver* ]]; then
   done
 fi
 
+if [[ $SKIP != *seed* ]]; then
+  SEED=experiments/seed_comparison
+  seed_short=(--set "time.end=$SEED_END" --set "output.snapshot_times=[]")
+  for k in $(seq 1 "$SEED_REPEATS"); do
+    run "seed_grains_$k" 1 "$SEED/non_uniform.toml" "${seed_short[@]}"
+    run "seed_grains_same_dt_$k" 1 "$SEED/non_uniform.toml" "${seed_short[@]}" --set time.dt_max=2e-4
+    run "seed_ratio_10_$k" 1 "$SEED/size_ratio_10.toml" "${seed_short[@]}"
+    run "seed_ratio_20_$k" 1 "$SEED/size_ratio_20.toml" "${seed_short[@]}"
+    run "seed_groups_$k" 1 "$SEED/uniform_group.toml" "${seed_short[@]}"
+    run "seed_grains_alternating_$k" 2 "$SEED/non_uniform.toml" "${seed_short[@]}" --set time.alternate_threads=10
+  done
+fi
+
 echo "# load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 BENCH_SIZES_REPEATS=$SIZES_REPEATS $PY "$ROOT/experiments/benchmarks/table.py" "$OUT" "$REPEATS" "$SCALING"
+[[ $SKIP == *seed* ]] || $PY "$ROOT/experiments/benchmarks/seed_table.py" "$OUT" "$SEED_REPEATS"
 if [[ $SKIP != *solver* ]]; then
   echo
   echo "## pcg_block_mic phases on the textbook PPE system at 0.15 s (bench_solver_phases, medians of 5)"

@@ -97,6 +97,7 @@ struct PoliciesConfig {
   std::string wall_penetration = "fault";
   double re_n = 2.1;
   double re_lap = 3.1;
+  double neighbour_skin = 0.4; // in l0 (MpsSettings::neighbour_skin)
   // The parameters of every policy that has some, each policy's own parameters() keys of the
   // [policies] table (operators/policy_parameter.hpp), at their declared defaults until a config
   // sets them. The chosen policy of each axis is copied from here (step_settings.cpp).

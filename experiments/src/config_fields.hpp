@@ -110,6 +110,7 @@ void visit_fields(PoliciesConfig& s, Visitor&& v) {
   v("wall_penetration", s.wall_penetration, one_of(policy_names("wall_penetration")));
   v("re_n", s.re_n, between(1.0, 10.0));
   v("re_lap", s.re_lap, between(1.0, 10.0));
+  v("neighbour_skin", s.neighbour_skin, between(0.0, 4.0));
   // Each policy's declared parameters; a key shared by two policies (area_c) is visited once per
   // policy, so a value read sets both and resolved.toml writes it once.
   std::apply(

@@ -31,6 +31,7 @@ MpsSettings mps_settings(const RunConfig& c, double wall_thickness) {
   ops.laplacian = choose<LaplacianPolicy>("laplacian", p.laplacian, p);
   ops.free_surface = choose<FreeSurfacePolicy>("free_surface", p.free_surface, p);
   ops.neighbours = NeighbourParams{p.re_n, p.re_lap, c.particles.l0};
+  s.neighbour_skin = p.neighbour_skin;
   s.constraint = choose<ConstraintPolicy>("constraint", p.constraint, p);
   s.collision = choose<CollisionPolicy>("collision", p.collision, p);
   s.ppe_density = choose<PpeDensityPolicy>("ppe_density", p.ppe_density, p);
