@@ -49,35 +49,34 @@ RELAXATION=${PEERS_RELAXATION:-1.0}
 mkdir -p "$OUT/build"
 PY=/usr/bin/python3
 
-# compile NAME FLAGS... -- SOURCES...: objects in OUT/build/NAME, linked to OUT/build/NAME/NAME unless up to date
+# compile NAME LIBS FLAGS... -- SOURCES...: the sources compiled with FLAGS and linked with LIBS (one word list)
+# into OUT/build/NAME/NAME, unless that binary is newer than every source
 compile() {
-  local name=$1 dir=$OUT/build/$1 flags=() files=()
-  shift
+  local name=$1 libs=$2 dir=$OUT/build/$1 flags=()
+  shift 2
   while [[ $1 != -- ]]; do flags+=("$1"); shift; done
   shift
-  files=("$@")
   mkdir -p "$dir"
-  if [[ -x $dir/$name ]] && [[ -z $(find "${files[@]}" -newer "$dir/$name" | head -1) ]]; then
+  if [[ -x $dir/$name ]] && [[ -z $(find "$@" -newer "$dir/$name" | head -1) ]]; then
     return
   fi
-  echo "# building $name from ${#files[@]} files"
-  printf '%s\n' "${files[@]}" | xargs -P "$(nproc)" -I{} sh -c \
+  echo "# building $name from $# files"
+  rm -f "$dir"/*.o "$dir/$name"
+  printf '%s\n' "$@" | xargs -P "$(nproc)" -I{} sh -c \
     'g++ -O3 -DNDEBUG -fopenmp "$@" -c "{}" -o "'"$dir"'/$(echo "{}" | md5sum | cut -c1-12).o"' sh "${flags[@]}"
+  # shellcheck disable=SC2086 # LIBS is a word list
+  g++ -fopenmp "$dir"/*.o $libs -o "$dir/$name"
 }
 
 mapfile -t BASIC_FILES < <(find "$SOURCES/MPS-Basic/src" -name '*.cpp' ! -name main.cpp ! -path '*particles_loader/csv.cpp')
-compile mps_basic -std=c++17 -I"$SOURCES/MPS-Basic/src" -I/usr/include/eigen3 -- \
+compile mps_basic -lyaml-cpp -std=c++17 -I"$SOURCES/MPS-Basic/src" -I/usr/include/eigen3 -- \
   "${BASIC_FILES[@]}" "$HERE/peers/mps_basic_main.cpp" "$HERE/peers/mps_basic_no_csv.cpp"
-[[ -x $OUT/build/mps_basic/mps_basic ]] ||
-  g++ -fopenmp "$OUT"/build/mps_basic/*.o -lyaml-cpp -o "$OUT/build/mps_basic/mps_basic"
 PEERS=(mps_basic)
 if [[ -f $SOURCES/polymps/src/main.cpp ]]; then
   [[ -f $SOURCES/libigl/include/igl/AABB.h ]] ||
     { echo "peers.sh: $SOURCES/libigl/include/igl/AABB.h not found; PolyMPS needs libigl's headers" >&2; exit 2; }
-  compile polymps -std=c++11 -D_GNU_SOURCE -I"$SOURCES/polymps/include" -I/usr/include/eigen3 \
+  compile polymps -lstdc++fs -std=c++11 -D_GNU_SOURCE -I"$SOURCES/polymps/include" -I/usr/include/eigen3 \
     -I/usr/include/nlohmann -I"$SOURCES/libigl/include" -- "$SOURCES"/polymps/src/*.cpp
-  [[ -x $OUT/build/polymps/polymps ]] ||
-    g++ -fopenmp "$OUT"/build/polymps/*.o -lstdc++fs -o "$OUT/build/polymps/polymps"
   PEERS+=(polymps)
 fi
 

@@ -62,6 +62,14 @@ def check_classic(cfg, path):
         fail(f"{path}: time.adaptive = true; expected a fixed time step (time.adaptive = false)")
 
 
+def domain(cloud, cfg):
+    """The box of the cloud widened by mpslab's domain margin: (x_min, y_min, x_max, y_max)."""
+    xs = [p[1][0] for p in cloud]
+    ys = [p[1][1] for p in cloud]
+    margin = cfg["geometry"]["domain_margin"]
+    return min(xs) - margin, min(ys) - margin, max(xs) + margin, max(ys) + margin
+
+
 def write_mps_basic(cloud, cfg, out, threads, relaxation):
     out.mkdir(parents=True, exist_ok=True)
     lines = ["0", str(len(cloud))]
@@ -70,15 +78,12 @@ def write_mps_basic(cloud, cfg, out, threads, relaxation):
             fail(f"particle kind {kind} (soil) has no counterpart in MPS-Basic")
         lines.append(f"{MPS_BASIC_TYPE[kind]} {x!r} {y!r} {z!r} {u!r} {v!r} {w!r}")
     (out / "input.prof").write_text("\n".join(lines) + "\n")
-    xs = [p[1][0] for p in cloud]
-    ys = [p[1][1] for p in cloud]
-    margin = cfg["geometry"]["domain_margin"]
+    x0, y0, x1, y1 = domain(cloud, cfg)
     p, t = cfg["policies"], cfg["time"]
     settings = {
         "dim": 2, "particleDistance": cfg["particles"]["l0"], "dt": t["dt"], "endTime": t["end"],
         "outputPeriod": t["end"], "cflCondition": 1.0, "numPhysicalCores": threads,
-        "domainMin": f"[{min(xs) - margin!r}, {min(ys) - margin!r}, 0.0]",
-        "domainMax": f"[{max(xs) + margin!r}, {max(ys) + margin!r}, 0.0]",
+        "domainMin": f"[{x0!r}, {y0!r}, 0.0]", "domainMax": f"[{x1!r}, {y1!r}, 0.0]",
         "defaultDensity": cfg["fluid"]["density"], "kinematicViscosity": cfg["fluid"]["viscosity"],
         "xyz-input": "true", "gravity": f"[0.0, {-cfg['gravity']!r}, 0.0]",
         "surfaceDetection-numberDensity-threshold": p["beta"],
@@ -106,9 +111,7 @@ def write_polymps(cloud, cfg, out, template, relaxation):
             fail(f"particle kind {kind} (soil) has no counterpart in PolyMPS")
         lines.append(f"{kind} {x!r} {y!r} {z!r} {u!r} {v!r} {w!r} 0.0 0.0")
     (out / "input" / "case.grid").write_text("\n".join(lines) + "\n")
-    xs = [p[1][0] for p in cloud]
-    ys = [p[1][1] for p in cloud]
-    margin = cfg["geometry"]["domain_margin"]
+    x0, y0, x1, y1 = domain(cloud, cfg)
     p, t = cfg["policies"], cfg["time"]
     steps = round(t["end"] / t["dt"])
     try:
@@ -116,8 +119,8 @@ def write_polymps(cloud, cfg, out, template, relaxation):
         case["flags"]["output_VTU"]["type"] = 0
         case["pathNames"]["particle_grid_file"] = "input/case.grid"
         case["pathNames"]["vtu_output_folder"] = "output"
-        case["domain"]["min"] = {"x": min(xs) - margin, "y": min(ys) - margin, "z": 0.0}
-        case["domain"]["max"] = {"x": max(xs) + margin, "y": max(ys) + margin, "z": 0.0}
+        case["domain"]["min"] = {"x": x0, "y": y0, "z": 0.0}
+        case["domain"]["max"] = {"x": x1, "y": y1, "z": 0.0}
         case["physical"]["fluid_density"] = cfg["fluid"]["density"]
         case["physical"]["wall_density"] = cfg["fluid"]["density"]
         case["physical"]["kinematic_visc"] = cfg["fluid"]["viscosity"]

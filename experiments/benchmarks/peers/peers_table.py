@@ -23,17 +23,17 @@ def front(kinds, points, l0):
     return max(xs) + 0.5 * l0 if xs else math.nan
 
 
-def mps_basic_run(folder, kinds, l0):
-    """Steps (the last step line of the log) and the front of the last CSV output, with its time."""
+def mps_basic_run(folder, l0):
+    """Steps (the last step line of the log) and the front of the last CSV output (its own particle types)."""
     steps = [int(m.group(1)) for m in re.finditer(r"^(\d+): dt=", (folder.parent / f"{folder.name}.log").read_text(),
                                                   re.M)]
     last = sorted(glob.glob(str(folder / "output" / "csv" / "output_*.csv")))[-1]
     with open(last) as f:
-        time = float(f.readline())
-        f.readline()
+        f.readline()  # the time
+        f.readline()  # the particle count
         rows = list(csv.DictReader(f))
     kinds = [0 if int(r["type"]) == 1 else 2 for r in rows]
-    return steps[-1], front(kinds, [(float(r["x"]), float(r["y"])) for r in rows], l0), time
+    return steps[-1], front(kinds, [(float(r["x"]), float(r["y"])) for r in rows], l0)
 
 
 def polymps_run(folder, kinds, l0, steps):
@@ -44,8 +44,8 @@ def polymps_run(folder, kinds, l0, steps):
     arrays = {a.get("Name"): a.text.split() for a in ET.parse(last).getroot().iter() if a.tag.endswith("DataArray")}
     pos = [float(v) for v in arrays["Position"]]
     if len(pos) != 3 * len(kinds):
-        return steps + 1, math.nan, math.nan
-    return steps + 1, front(kinds, [(pos[3 * i], pos[3 * i + 1]) for i in range(len(kinds))], l0), math.nan
+        return steps + 1, math.nan
+    return steps + 1, front(kinds, [(pos[3 * i], pos[3 * i + 1]) for i in range(len(kinds))], l0)
 
 
 def main():
@@ -80,9 +80,9 @@ def main():
                     rows_ = list(csv.DictReader(open(out / name / "timeseries.csv")))
                     end_front = float(rows_[-1]["front_x"])
                 elif code == "mps_basic":
-                    steps, end_front, _ = mps_basic_run(out / name, kinds, l0)
+                    steps, end_front = mps_basic_run(out / name, l0)
                 else:
-                    steps, end_front, _ = polymps_run(out / name, kinds, l0, planned)
+                    steps, end_front = polymps_run(out / name, kinds, l0, planned)
                 figures[r] = float(wall) * 1e6 / (steps * particles)
                 rss.append(int(peak) / 1024)
                 fronts.append(end_front)
