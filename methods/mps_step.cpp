@@ -199,9 +199,15 @@ void MpsStep::shifting_phase(ParticleCloud<2>& cloud, StepReport& report) {
   std::visit(
       [&](const auto& shifting) {
         if constexpr (std::remove_cvref_t<decltype(shifting)>::active) {
+          {
+            Stopwatch watch(times_.surface);
+            detect_surface(cloud);
+          }
+          {
+            Stopwatch watch(times_.shifting);
+            shifting.apply(cloud, list_, ref_, surface_, settings_.operators.neighbours.l0);
+          }
           Stopwatch watch(times_.neighbours);
-          detect_surface(cloud);
-          shifting.apply(cloud, list_, ref_, surface_, settings_.operators.neighbours.l0);
           report.neighbour_rebuilt = update_neighbours(cloud) || report.neighbour_rebuilt;
         }
       },

@@ -95,8 +95,12 @@ struct StepReport {
   bool neighbour_rebuilt = false;   // the neighbour list was searched again in this step
 };
 
+// Wall time of each phase of the step, in s, summed over the steps. surface is the free-surface
+// test (its number density and, for the area tests, the lattice sums), before the shifting and
+// before the PPE; shifting is the shift itself.
 struct PhaseTimes {
-  double neighbours = 0, explicit_step = 0, collision = 0, assembly = 0, solve = 0, correction = 0;
+  double neighbours = 0, surface = 0, shifting = 0, explicit_step = 0, collision = 0, assembly = 0,
+         solve = 0, correction = 0;
 };
 
 class MpsStep {

@@ -17,8 +17,11 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
   const std::size_t n = cloud.size();
   const auto& ops = settings_.operators;
   {
-    Stopwatch watch(times_.assembly);
+    Stopwatch watch(times_.surface);
     detect_surface(cloud);
+  }
+  {
+    Stopwatch watch(times_.assembly);
     report.surface += count_particles(
         n, [&](std::size_t i) { return surface_[i] && cloud.kind[i] != ParticleKind::dummy; });
     const bool uses_div =

@@ -4,7 +4,8 @@
   seed_table.py OUT_DIR REPEATS
 
 Per model, the medians over the REPEATS interleaved 1-thread rounds of: us per particle-step (the step loop), its
-phase split, the PPE iterations, the steps, and the cost per particle and simulated second (us per particle-step x
+phase split (the neighbour search and refreshes, the free-surface test with the area tests' lattice sums, the
+shifting, the PPE assembly, the solve, the DEM sub-steps and the rest: viscosity, collision, correction), the PPE iterations, the steps, and the cost per particle and simulated second (us per particle-step x
 steps / simulated time); each against the uniform groups' (uniform_group.toml). Then the grains' 2-thread speed-up
 inside one run (time.alternate_threads=10: the median of the block pairs' ratios). A failed run is counted.
 """
@@ -20,7 +21,7 @@ MODELS = [("uniform groups (uniform_group.toml: classic water, dt_max 2e-4 s)", 
           ("non-uniform grains at the groups' time step (dt_max 2e-4 s)", "grains_same_dt"),
           ("size ratio 10 (size_ratio_10.toml)", "ratio_10"),
           ("size ratio 20 (size_ratio_20.toml)", "ratio_20")]
-PHASES = ("neighbours", "assembly", "solve", "dem")
+PHASES = ("neighbours", "surface", "shifting", "assembly", "solve", "dem")
 
 
 def load(name):
@@ -51,8 +52,8 @@ for _, tag in MODELS:
     results[tag] = (figures(done) if done else None, len(runs) - len(done))
 if any(f for f, _ in results.values()):
     print("\n## The seed case, each model with its own policies (1 thread, interleaved rounds)\n")
-    print("| model | particles | steps | us/particle-step, median (runs) | vs groups | neighbours / assembly / "
-          "solve / DEM / other us | PPE iterations | vs groups | us per particle and simulated second | vs groups | "
+    print("| model | particles | steps | us/particle-step, median (runs) | vs groups | neighbours / surface test / "
+          "shifting / assembly / solve / DEM / other us | PPE iterations | vs groups | us per particle and simulated second | vs groups | "
           "failed |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     ref = results["groups"][0]
@@ -66,10 +67,11 @@ if any(f for f, _ in results.values()):
         versus = [f"{f[k] / ref[k]:.2f}x" if ref else "-" for k in ("us", "iterations", "per_second")]
         spread = ", ".join(f"{v:.2f}" for v in f["spread"])
         print(f"| {label} | {f['particles']} | {f['steps']:.0f} | **{f['us']:.2f}** ({spread}) | {versus[0]} | "
-              f"{p['neighbours']:.2f} / {p['assembly']:.2f} / {p['solve']:.2f} / {p['dem']:.2f} / {other:.2f} | "
+              f"{' / '.join(f'{p[k]:.2f}' for k in PHASES)} / {other:.2f} | "
               f"{f['iterations']:.1f} | {versus[1]} | {f['per_second']:.0f} | {versus[2]} | {failed} |")
     alternating = [load(f"seed_grains_alternating_{k}") for k in range(1, REPEATS + 1)]
-    alternating = [r["timing"]["alternating"] for r in alternating if r and "alternating" in r["timing"]]
+    alternating = [r["timing"]["alternating"] for r in alternating
+                   if r and r["timing"].get("alternating", {}).get("pairs", 0) > 0]
     if alternating:
         medians = sorted(a["speedup_median"] for a in alternating)
         print(f"\nnon-uniform grains, 2 threads vs 1 in one run (blocks of 10 steps): block-pair medians "

@@ -99,6 +99,8 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
   const PhaseTimes& ph = step.times();
   summary_["timing"] = {
       {"neighbours", ph.neighbours},
+      {"surface", ph.surface},
+      {"shifting", ph.shifting},
       {"explicit", ph.explicit_step},
       {"collision", ph.collision},
       {"assembly", ph.assembly},

@@ -52,6 +52,8 @@ public:
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     share.neighbours += phases.neighbours - phases_before_.neighbours;
+    share.surface += phases.surface - phases_before_.surface;
+    share.shifting += phases.shifting - phases_before_.shifting;
     share.explicit_step += phases.explicit_step - phases_before_.explicit_step;
     share.collision += phases.collision - phases_before_.collision;
     share.assembly += phases.assembly - phases_before_.assembly;
@@ -118,7 +120,8 @@ private:
     // Each phase in us per particle-step.
     nlohmann::json phase_us() const {
       const double to_us = particle_steps > 0 ? 1e6 / particle_steps : 0.0;
-      return {{"neighbours", to_us * neighbours}, {"explicit", to_us * explicit_step},
+      return {{"neighbours", to_us * neighbours}, {"surface", to_us * surface},
+              {"shifting", to_us * shifting},     {"explicit", to_us * explicit_step},
               {"collision", to_us * collision},   {"assembly", to_us * assembly},
               {"solve", to_us * solve},           {"correction", to_us * correction}};
     }
