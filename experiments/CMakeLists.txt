@@ -29,7 +29,13 @@ if(MPSLAB_BENCHMARKS)
 endif()
 
 # The operator-accuracy study (experiments/operator_accuracy/README.md).
-add_executable(operator_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/operator_accuracy.cpp)
+add_executable(operator_accuracy
+  ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/operator_accuracy.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/settings.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/test_fields.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/arrangements.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/measure.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operator_accuracy/results.cpp)
 target_link_libraries(operator_accuracy PRIVATE mpslab_operators GSL::gsl)
 target_include_directories(operator_accuracy PRIVATE ${MPSLAB_GENERATED_DIR})
 add_dependencies(operator_accuracy mpslab_git_revision)
