@@ -34,6 +34,9 @@ add_test(NAME "cli: ablation main-effects report on a tiny sweep"
 add_test(NAME "experiments: seed comparison report pipeline"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_seed_comparison_report.sh $<TARGET_FILE:mpslab>
                  ${PROJECT_SOURCE_DIR})
+add_test(NAME "experiments: operator_accuracy short study, 2-D and 3-D (orders on the lattice, report files)"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_operator_accuracy.sh $<TARGET_FILE:operator_accuracy>
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME "cli: checkpoint and resume are bit-identical" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoint.sh
          $<TARGET_FILE:mpslab> ${PROJECT_SOURCE_DIR})
 add_test(NAME "cli: compare.sh (interleaved builds, medians, identical series, bad input)"
