@@ -191,7 +191,7 @@ TEST_CASE("3D rigid group of 2 x 2 x 2 members: the lattice through its centroid
         group.add(ParticleKind::soil, l0, 2650.0, c + Vec<3>(a - 0.5, b - 0.5, e - 0.5) * l0,
                   Vec<3>::Zero(), 4);
   const ReferenceValues ref = reference_values<UniformRadius, NoWeightScaling, 3>(group, params);
-  double n0 = 0, n0_lap = 0, r2w = 0, N0 = 0;
+  double n0 = 0, n0_lap = 0, r2w = 0, N0 = 0, V0 = 0;
   auto add = [&](double x, double y, double z) { // offset from the member, in l0
     const double r = std::sqrt(x * x + y * y + z * z) * l0;
     const double w_n = kernel_weight(r, 2.1 * l0), w_lap = kernel_weight(r, 3.1 * l0);
@@ -199,6 +199,7 @@ TEST_CASE("3D rigid group of 2 x 2 x 2 members: the lattice through its centroid
     n0_lap += w_lap;
     r2w += r * r * w_lap;
     N0 += w_n > 0.0 ? 1.0 : 0.0;
+    V0 += l0 * l0 * l0 * w_n; // every neighbour, member or lattice point, of diameter l0
   };
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b)
@@ -222,5 +223,7 @@ TEST_CASE("3D rigid group of 2 x 2 x 2 members: the lattice through its centroid
     CHECK(ref.n0_lap[m] == Approx(n0_lap).epsilon(1e-12));
     CHECK(ref.lambda0[m] == Approx(r2w / n0_lap).epsilon(1e-12));
     CHECK(ref.N0[m] == N0);
+    CHECK(ref.V0[m] == Approx(V0).epsilon(1e-12));
+    CHECK(ref.V0_scaled[m] == Approx(V0).epsilon(1e-12));
   }
 }
