@@ -50,17 +50,24 @@ void validate_dem_parameters(const DemParameters& params, double tank_width) {
   require(tank_width > 0.0, "tank width must be > 0");
 }
 
-void validate_initial_soil(const SoilMembers& soil, std::span<const RigidBody> bodies,
+namespace dem {
+
+template <int D>
+void validate_initial_soil(const SoilMembers<D>& soil, std::span<const RigidBody<D>> bodies,
                            std::span<const std::size_t> cloud_index, const DemParameters& params,
-                           double tank_width) {
+                           double tank_width, double depth) {
   for (std::size_t k = 0; k < soil.size(); ++k) {
     require(soil.diameter[k] > 0.0 && soil.mass[k] > 0.0,
             particle(cloud_index, k) + " needs a positive diameter and density");
-    require(soil.position[k].allFinite() && soil.velocity[k].allFinite() &&
-                std::isfinite(soil.angular_velocity[k]),
+    bool spin_finite = true;
+    if constexpr (D == 2)
+      spin_finite = std::isfinite(soil.angular_velocity[k]);
+    else
+      spin_finite = soil.angular_velocity[k].allFinite();
+    require(soil.position[k].allFinite() && soil.velocity[k].allFinite() && spin_finite,
             particle(cloud_index, k) + " has a non-finite position or velocity");
   }
-  for (const RigidBody& body : bodies) {
+  for (const RigidBody<D>& body : bodies) {
     const std::string name = body.group < 0 ? particle(cloud_index, body.members.front())
                                             : "rigid group " + std::to_string(body.group);
     require(body.group < 0 || body.members.size() > 1,
@@ -68,20 +75,25 @@ void validate_initial_soil(const SoilMembers& soil, std::span<const RigidBody> b
     require(2.0 * body.radius(soil) <= tank_width,
             name + " (" + std::to_string(2.0 * body.radius(soil)) +
                 " m across) is larger than the tank (W = " + std::to_string(tank_width) + " m)");
+    require(D == 2 || 2.0 * body.radius(soil) <= depth,
+            name + " (" + std::to_string(2.0 * body.radius(soil)) +
+                " m across) is deeper than the tank (depth = " + std::to_string(depth) + " m)");
   }
   const double tol = params.initial_overlap_tolerance;
   for (std::size_t k = 0; k < soil.size(); ++k) {
     const double r = 0.5 * soil.diameter[k];
-    const Vec<2>& x = soil.position[k];
-    const double wall_overlap = std::max({r - x.x(), r - (tank_width - x.x()), r - x.y()});
+    const Vec<D>& x = soil.position[k];
+    double wall_overlap = std::max({r - x.x(), r - (tank_width - x.x()), r - x.y()});
+    if constexpr (D == 3)
+      wall_overlap = std::max({wall_overlap, r - x.z(), r - (depth - x.z())});
     require(wall_overlap <= tol * soil.diameter[k], particle(cloud_index, k) +
                                                         " overlaps a tank wall at start by " +
                                                         std::to_string(wall_overlap) + " m");
   }
   const auto touching = [](double a, double b) { return 0.5 * (a + b); };
-  CellGridSearch<2, decltype(touching)> search(soil.position, soil.diameter, touching);
+  CellGridSearch<D, decltype(touching)> search(soil.position, soil.diameter, touching);
   for (std::size_t i = 0; i < soil.size(); ++i)
-    search.for_each_neighbour(i, [&](std::size_t j, const Vec<2>&, double dist) {
+    search.for_each_neighbour(i, [&](std::size_t j, const Vec<D>&, double dist) {
       if (j < i || soil.body[i] == soil.body[j])
         return;
       const double overlap = 0.5 * (soil.diameter[i] + soil.diameter[j]) - dist;
@@ -118,10 +130,11 @@ struct PairMasses {
   double body = 0.0, normal = 0.0, tangential = 0.0;
 };
 
-std::pair<PairMasses, PairMasses> lightest_pairs(std::span<const RigidBody> bodies,
-                                                 const SoilMembers& soil) {
+template <int D>
+std::pair<PairMasses, PairMasses> lightest_pairs(std::span<const RigidBody<D>> bodies,
+                                                 const SoilMembers<D>& soil) {
   std::vector<double> body, normal, tangential;
-  for (const RigidBody& b : bodies) {
+  for (const RigidBody<D>& b : bodies) {
     const ContactMasses m = contact_masses(b, soil);
     body.push_back(b.mass);
     normal.push_back(m.normal);
@@ -141,7 +154,8 @@ double highest_frequency(const ContactLaw& law, const PairMasses& m) {
 
 } // namespace
 
-double stiffest_contact_duration(std::span<const RigidBody> bodies, const SoilMembers& soil,
+template <int D>
+double stiffest_contact_duration(std::span<const RigidBody<D>> bodies, const SoilMembers<D>& soil,
                                  const DemParameters& params) {
   if (bodies.empty())
     return std::numeric_limits<double>::infinity();
@@ -152,7 +166,8 @@ double stiffest_contact_duration(std::span<const RigidBody> bodies, const SoilMe
   return std::numbers::pi / omega;
 }
 
-void validate_contact_resolution(std::span<const RigidBody> bodies, const SoilMembers& soil,
+template <int D>
+void validate_contact_resolution(std::span<const RigidBody<D>> bodies, const SoilMembers<D>& soil,
                                  const DemParameters& params, double dt) {
   if (bodies.empty())
     return;
@@ -172,5 +187,22 @@ void validate_contact_resolution(std::span<const RigidBody> bodies, const SoilMe
   if (bodies.size() > 1)
     check(params.soil_soil, pair, "soil-soil");
 }
+
+template void validate_initial_soil<2>(const SoilMembers<2>&, std::span<const RigidBody<2>>,
+                                       std::span<const std::size_t>, const DemParameters&, double,
+                                       double);
+template double stiffest_contact_duration<2>(std::span<const RigidBody<2>>, const SoilMembers<2>&,
+                                             const DemParameters&);
+template void validate_contact_resolution<2>(std::span<const RigidBody<2>>, const SoilMembers<2>&,
+                                             const DemParameters&, double);
+template void validate_initial_soil<3>(const SoilMembers<3>&, std::span<const RigidBody<3>>,
+                                       std::span<const std::size_t>, const DemParameters&, double,
+                                       double);
+template double stiffest_contact_duration<3>(std::span<const RigidBody<3>>, const SoilMembers<3>&,
+                                             const DemParameters&);
+template void validate_contact_resolution<3>(std::span<const RigidBody<3>>, const SoilMembers<3>&,
+                                             const DemParameters&, double);
+
+} // namespace dem
 
 } // namespace mpslab

@@ -9,21 +9,25 @@
 #include <stdexcept>
 #include <string>
 
-namespace mpslab {
+namespace mpslab::dem {
 
 namespace {
 
-const DemParameters& validated(const DemParameters& params, double tank_width) {
+const DemParameters& validated(const DemParameters& params, double tank_width, int dimension,
+                               double depth) {
   validate_dem_parameters(params, tank_width);
+  if (dimension == 3 && !(depth > 0.0))
+    throw std::invalid_argument("DEM: tank depth must be > 0 in 3-D");
   return params;
 }
 
 } // namespace
 
-SoilIntegrator::SoilIntegrator(const ParticleCloud<2>& cloud, const DemParameters& params,
-                               double tank_width)
-    : params_(validated(params, tank_width)), tank_width_(tank_width),
-      contacts_(params, tank_width) {
+template <int D>
+SoilIntegrator<D>::SoilIntegrator(const ParticleCloud<D>& cloud, const DemParameters& params,
+                                  double tank_width, double depth)
+    : params_(validated(params, tank_width, D, depth)), tank_width_(tank_width), depth_(depth),
+      contacts_(params, tank_width, depth) {
   std::vector<std::vector<std::size_t>> body_members;
   std::vector<int> body_group;
   std::map<int, std::size_t>
@@ -60,20 +64,21 @@ SoilIntegrator::SoilIntegrator(const ParticleCloud<2>& cloud, const DemParameter
   }
   for (std::size_t b = 0; b < body_members.size(); ++b)
     bodies_.push_back(make_rigid_body(body_group[b], std::move(body_members[b]), soil_));
-  validate_initial_soil(soil_, bodies_, cloud_index_, params_, tank_width_);
-  contact_duration_ = stiffest_contact_duration(bodies_, soil_, params_);
+  validate_initial_soil<D>(soil_, bodies_, cloud_index_, params_, tank_width_, depth_);
+  contact_duration_ = stiffest_contact_duration<D>(bodies_, soil_, params_);
   dt_dem_ = params_.dt_fraction * contact_duration_;
-  validate_contact_resolution(bodies_, soil_, params_, dt_dem_);
-  for (const RigidBody& body : bodies_)
+  validate_contact_resolution<D>(bodies_, soil_, params_, dt_dem_);
+  for (const RigidBody<D>& body : bodies_)
     set_member_velocities(body, soil_);
-  hydrodynamic_load_.assign(bodies_.size(), BodyLoad{});
-  mean_contact_load_.assign(bodies_.size(), BodyLoad{});
+  hydrodynamic_load_.assign(bodies_.size(), BodyLoad<D>{});
+  mean_contact_load_.assign(bodies_.size(), BodyLoad<D>{});
   const ContactStatistics stats = contacts_.evaluate(soil_, bodies_, 0.0, contact_load_);
   max_overlap_ = stats.max_overlap;
   max_relative_overlap_ = stats.max_relative_overlap;
 }
 
-void SoilIntegrator::refresh_cloud_index(const ParticleCloud<2>& cloud) {
+template <int D>
+void SoilIntegrator<D>::refresh_cloud_index(const ParticleCloud<D>& cloud) {
   std::size_t k = 0;
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     if (cloud.kind[p] != ParticleKind::soil)
@@ -87,20 +92,21 @@ void SoilIntegrator::refresh_cloud_index(const ParticleCloud<2>& cloud) {
                                 " of " + std::to_string(cloud_index_.size()) + " left)");
 }
 
-void SoilIntegrator::advance(ParticleCloud<2>& cloud,
-                             std::span<const Vec<2>> hydrodynamic_acceleration, double dt_mps) {
+template <int D>
+void SoilIntegrator<D>::advance(ParticleCloud<D>& cloud,
+                                std::span<const Vec<D>> hydrodynamic_acceleration, double dt_mps) {
   if (hydrodynamic_acceleration.size() != cloud.size())
     throw std::invalid_argument("DEM: one hydrodynamic acceleration per cloud particle expected");
   if (!(dt_mps > 0.0) || !std::isfinite(dt_mps))
     throw std::invalid_argument("DEM: dt must be > 0");
   refresh_cloud_index(cloud);
-  std::vector<Vec<2>> acceleration(soil_.size());
+  std::vector<Vec<D>> acceleration(soil_.size());
   for (std::size_t k = 0; k < soil_.size(); ++k)
     acceleration[k] = hydrodynamic_acceleration[cloud_index_[k]];
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     hydrodynamic_load_[b] = member_acceleration_load(bodies_[b], soil_, acceleration);
 
-  mean_contact_load_.assign(bodies_.size(), BodyLoad{});
+  mean_contact_load_.assign(bodies_.size(), BodyLoad<D>{});
   if (fixed_) {
     last_substep_ = dt_mps;
     time_ += dt_mps;
@@ -110,7 +116,7 @@ void SoilIntegrator::advance(ParticleCloud<2>& cloud,
     const double h = dt_mps / static_cast<double>(steps);
     for (std::size_t s = 0; s < steps && !(stop_ && *stop_); ++s)
       substep(h);
-    for (BodyLoad& load : mean_contact_load_) {
+    for (BodyLoad<D>& load : mean_contact_load_) {
       load.force /= static_cast<double>(steps);
       load.torque /= static_cast<double>(steps);
     }
@@ -125,25 +131,26 @@ void SoilIntegrator::advance(ParticleCloud<2>& cloud,
   }
 }
 
-void SoilIntegrator::substep(double h) {
+template <int D>
+void SoilIntegrator<D>::substep(double h) {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    RigidBody& body = bodies_[b];
-    BodyLoad load = contact_load_[b];
+    RigidBody<D>& body = bodies_[b];
+    BodyLoad<D> load = contact_load_[b];
     load += hydrodynamic_load_[b];
     kick(body, load, 0.5 * h);
     drift(body, h);
     // Members placed with the velocity at the end of the step, predicted with the old force.
-    const Vec<2> velocity = body.velocity;
-    const double angular_velocity = body.angular_velocity;
+    const RotationState<D> rotation = body;
+    const Vec<D> velocity = body.velocity;
     kick(body, load, 0.5 * h);
     place_members(body, soil_);
     body.velocity = velocity;
-    body.angular_velocity = angular_velocity;
+    static_cast<RotationState<D>&>(body) = rotation;
   }
   check_finite(time_ + h);
   const ContactStatistics stats = contacts_.evaluate(soil_, bodies_, h, contact_load_);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    BodyLoad load = contact_load_[b];
+    BodyLoad<D> load = contact_load_[b];
     load += hydrodynamic_load_[b];
     kick(bodies_[b], load, 0.5 * h);
     set_member_velocities(bodies_[b], soil_);
@@ -158,19 +165,20 @@ void SoilIntegrator::substep(double h) {
   check_overlap(stats);
 }
 
-void SoilIntegrator::hold_fixed(bool fixed) {
+template <int D>
+void SoilIntegrator<D>::hold_fixed(bool fixed) {
   fixed_ = fixed;
   if (!fixed_)
     return;
-  for (RigidBody& body : bodies_) {
-    body.velocity.setZero();
-    body.angular_velocity = 0.0;
+  for (RigidBody<D>& body : bodies_) {
+    stop(body);
     set_member_velocities(body, soil_);
   }
 }
 
-BodyLoad SoilIntegrator::total_hydrodynamic_load() const {
-  BodyLoad total;
+template <int D>
+BodyLoad<D> SoilIntegrator<D>::total_hydrodynamic_load() const {
+  BodyLoad<D> total;
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     total.force += hydrodynamic_load_[b].force;
     total.torque +=
@@ -179,18 +187,20 @@ BodyLoad SoilIntegrator::total_hydrodynamic_load() const {
   return total;
 }
 
-double SoilIntegrator::total_mass() const {
+template <int D>
+double SoilIntegrator<D>::total_mass() const {
   double m = 0.0;
-  for (const RigidBody& body : bodies_)
+  for (const RigidBody<D>& body : bodies_)
     m += body.mass;
   return m;
 }
 
-bool SoilIntegrator::settle(ParticleCloud<2>& cloud, const Vec<2>& gravity, double duration,
-                            const volatile std::sig_atomic_t* stop, double gate) {
+template <int D>
+bool SoilIntegrator<D>::settle(ParticleCloud<D>& cloud, const Vec<D>& gravity, double duration,
+                               const volatile std::sig_atomic_t* stop, double gate) {
   if (!(duration > 0.0))
     return true;
-  const std::vector<Vec<2>> acceleration(cloud.size(), gravity);
+  const std::vector<Vec<D>> acceleration(cloud.size(), gravity);
   stop_ = stop;
   contacts_.set_left_wall(gate);
   advance(cloud, acceleration, duration);
@@ -199,17 +209,19 @@ bool SoilIntegrator::settle(ParticleCloud<2>& cloud, const Vec<2>& gravity, doub
   return !(stop && *stop);
 }
 
-double SoilIntegrator::kinetic_energy() const {
+template <int D>
+double SoilIntegrator<D>::kinetic_energy() const {
   double e = 0.0;
-  for (const RigidBody& body : bodies_)
-    e += mpslab::kinetic_energy(body);
+  for (const RigidBody<D>& body : bodies_)
+    e += dem::kinetic_energy(body);
   return e;
 }
 
-std::vector<SoilBodyRecord> SoilIntegrator::body_records() const {
+template <int D>
+std::vector<SoilBodyRecord> SoilIntegrator<D>::body_records() const requires(D == 2) {
   std::vector<SoilBodyRecord> records;
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    const RigidBody& body = bodies_[b];
+    const RigidBody<D>& body = bodies_[b];
     records.push_back({b, body.group, body.centre.x(), body.centre.y(), body.angle,
                        body.velocity.x(), body.velocity.y(), body.angular_velocity,
                        hydrodynamic_load_[b].force, hydrodynamic_load_[b].torque,
@@ -218,4 +230,7 @@ std::vector<SoilBodyRecord> SoilIntegrator::body_records() const {
   return records;
 }
 
-} // namespace mpslab
+template class SoilIntegrator<2>;
+template class SoilIntegrator<3>;
+
+} // namespace mpslab::dem

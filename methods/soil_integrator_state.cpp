@@ -6,10 +6,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace mpslab {
+namespace mpslab::dem {
 
-std::string SoilIntegrator::describe_member(std::size_t k) const {
-  const RigidBody& body = bodies_[soil_.body[k]];
+template <int D>
+std::string SoilIntegrator<D>::describe_member(std::size_t k) const {
+  const RigidBody<D>& body = bodies_[soil_.body[k]];
   return "soil particle " + std::to_string(cloud_index_[k]) + " (body " +
          std::to_string(soil_.body[k]) +
          (body.group >= 0 ? ", rigid group " + std::to_string(body.group)
@@ -17,10 +18,15 @@ std::string SoilIntegrator::describe_member(std::size_t k) const {
          ")";
 }
 
-void SoilIntegrator::check_finite(double t) const {
-  for (const RigidBody& body : bodies_) {
-    const bool finite = body.centre.allFinite() && body.velocity.allFinite() &&
-                        std::isfinite(body.angle) && std::isfinite(body.angular_velocity);
+template <int D>
+void SoilIntegrator<D>::check_finite(double t) const {
+  for (const RigidBody<D>& body : bodies_) {
+    bool finite = body.centre.allFinite() && body.velocity.allFinite();
+    if constexpr (D == 2)
+      finite = finite && std::isfinite(body.angle) && std::isfinite(body.angular_velocity);
+    else
+      finite = finite && body.orientation.coeffs().allFinite() &&
+               body.angular_momentum.allFinite() && body.angular_velocity.allFinite();
     if (!finite)
       throw std::runtime_error("DEM: non-finite position or velocity of " +
                                describe_member(body.members.front()) +
@@ -28,15 +34,33 @@ void SoilIntegrator::check_finite(double t) const {
   }
 }
 
-void SoilIntegrator::check_overlap(const ContactStatistics& stats) const {
+namespace {
+
+std::string wall_name(TankWall wall) {
+  switch (wall) {
+  case TankWall::left:
+    return "the left wall";
+  case TankWall::right:
+    return "the right wall";
+  case TankWall::floor:
+    return "the floor";
+  case TankWall::front:
+    return "the front wall (z = 0)";
+  case TankWall::back:
+    return "the back wall (z = depth)";
+  }
+  return "a wall";
+}
+
+} // namespace
+
+template <int D>
+void SoilIntegrator<D>::check_overlap(const ContactStatistics& stats) const {
   const std::string when = " at t = " + std::to_string(time_) + " s";
   if (stats.max_relative_overlap > params_.max_overlap_fraction) {
     const long j = stats.worst_partner;
     const std::string partner =
-        j >= 0 ? describe_member(static_cast<std::size_t>(j))
-               : (j == static_cast<long>(TankWall::left)
-                      ? "the left wall"
-                      : (j == static_cast<long>(TankWall::right) ? "the right wall" : "the floor"));
+        j >= 0 ? describe_member(static_cast<std::size_t>(j)) : wall_name(static_cast<TankWall>(j));
     throw std::runtime_error(
         "DEM: overlap of " + std::to_string(100.0 * stats.max_relative_overlap) +
         " % of the diameter between " + describe_member(stats.worst_member) + " and " + partner +
@@ -46,15 +70,21 @@ void SoilIntegrator::check_overlap(const ContactStatistics& stats) const {
 
 // One field list for both directions (Archive = StateWriter with const state, StateReader
 // otherwise).
+template <int D>
 template <class Archive, class Integrator>
-void SoilIntegrator::serialize(Archive& a, Integrator& s) {
+void SoilIntegrator<D>::serialize(Archive& a, Integrator& s) {
   std::size_t n = s.bodies_.size();
   a.io(n);
   if constexpr (!std::is_const_v<Integrator>)
     s.bodies_.resize(n);
-  for (auto& b : s.bodies_)
-    a.io(b.group, b.members, b.body_offset, b.mass, b.inertia, b.centre, b.velocity, b.angle,
-         b.angular_velocity);
+  for (auto& b : s.bodies_) {
+    if constexpr (D == 2)
+      a.io(b.group, b.members, b.body_offset, b.mass, b.inertia, b.centre, b.velocity, b.angle,
+           b.angular_velocity);
+    else
+      a.io(b.group, b.members, b.body_offset, b.mass, b.principal_inertia, b.centre, b.velocity,
+           b.orientation.coeffs(), b.angular_momentum, b.angular_velocity);
+  }
   a.io(s.soil_.position, s.soil_.velocity, s.soil_.angular_velocity, s.soil_.diameter, s.soil_.mass,
        s.soil_.body);
   a.io(s.cloud_index_);
@@ -71,14 +101,27 @@ void SoilIntegrator::serialize(Archive& a, Integrator& s) {
   a.io(s.substeps_, s.contacts_started_);
 }
 
-void SoilIntegrator::save(StateWriter& out) const {
+template <int D>
+void SoilIntegrator<D>::save(StateWriter& out) const {
   serialize(out, *this);
   contacts_.save(out);
 }
 
-void SoilIntegrator::load(StateReader& in) {
+template <int D>
+void SoilIntegrator<D>::load(StateReader& in) {
   serialize(in, *this);
   contacts_.load(in);
 }
 
-} // namespace mpslab
+template std::string SoilIntegrator<2>::describe_member(std::size_t) const;
+template void SoilIntegrator<2>::check_finite(double) const;
+template void SoilIntegrator<2>::check_overlap(const ContactStatistics&) const;
+template void SoilIntegrator<2>::save(StateWriter&) const;
+template void SoilIntegrator<2>::load(StateReader&);
+template std::string SoilIntegrator<3>::describe_member(std::size_t) const;
+template void SoilIntegrator<3>::check_finite(double) const;
+template void SoilIntegrator<3>::check_overlap(const ContactStatistics&) const;
+template void SoilIntegrator<3>::save(StateWriter&) const;
+template void SoilIntegrator<3>::load(StateReader&);
+
+} // namespace mpslab::dem
