@@ -2,9 +2,9 @@
 // plane, turned into the current plane keeping its length when the contact normal turns (Luding
 // 2008, eq. 17). Two spheres pressed together slide past each other along y until xi has built up
 // (no slip: mu large) and one rolls on the other about y; then the pair is turned by 30 degrees
-// about z, which tilts both histories out of the new tangent plane, and evaluated at rest. The
-// contact force must then be -F_n n' + f_t with F_n = k_n delta, f_t in the new tangent plane and
-// |f_t| = k_t |xi| as before the turn; likewise for the rolling angle.
+// about z, which tilts both histories out of the turned tangent plane, and evaluated at rest. The
+// contact force must then be -F_n n' + f_t with F_n = k_n delta, f_t in the turned tangent plane
+// and |f_t| = k_t |xi| as before the turn; likewise for the rolling angle.
 #include "methods/dem_contacts.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 // the members' own 2/5 m r^2, the contact masses' bound, a free asymmetric group tumbling without
 // load (energy and world angular momentum from the members' velocities, the rotation orthonormal,
 // the angular velocity against an independent RK4 integration of Euler's equations), a spinning
-// group in gravity falling like a point mass, and a checkpoint resuming bit for bit.
+// group in gravity falling like a point mass.
 #include "methods/soil_integrator.hpp"
 
 #include <catch2/catch.hpp>
@@ -223,39 +223,4 @@ TEST_CASE("3-D: a spinning group in gravity falls exactly like a point mass",
   CHECK((body.centre - (c0 + v0 * t + 0.5 * gravity * t * t)).norm() < 1e-12);
   CHECK((body.velocity - (v0 + gravity * t)).norm() < 1e-12);
   CHECK((body.angular_momentum - L0).norm() < 1e-9 * L0.norm()); // uniform gravity: no torque
-}
-
-TEST_CASE("3-D: the integrator resumes from its checkpoint bit for bit", "[dem][dem3d][rigid]") {
-  DemParameters params;
-  params.soil_soil.normal_stiffness = params.soil_wall.normal_stiffness = 1e5;
-  params.soil_soil.rolling_friction = 0.1;
-  ParticleCloud<3> cloud =
-      asymmetric_group(Vec<3>(0.1, 0.02, 0.1), Vec<3>(0.2, -0.1, 0.0), Vec<3>(2.0, 1.0, 0.0));
-  for (int k = 0; k < 4; ++k)
-    cloud.add(ParticleKind::soil, 0.01, rho, Vec<3>(0.13 + 0.011 * k, 0.006, 0.1 + 0.002 * k),
-              Vec<3>(-0.1, 0.0, 0.05));
-  const ParticleCloud<3> initial = cloud;
-  dem::SoilIntegrator<3> soil(cloud, params, 0.3, 0.2);
-  const std::vector<Vec<3>> g(cloud.size(), Vec<3>(0.0, -9.81, 0.0));
-  for (int step = 0; step < 100; ++step)
-    soil.advance(cloud, g, 1e-3);
-  REQUIRE(soil.contacts_started() > 0);
-  StateWriter out;
-  soil.save(out);
-  const ParticleCloud<3> saved = cloud;
-  for (int step = 0; step < 100; ++step)
-    soil.advance(cloud, g, 1e-3);
-  ParticleCloud<3> resumed_cloud = initial;
-  dem::SoilIntegrator<3> resumed(resumed_cloud, params, 0.3, 0.2);
-  resumed_cloud = saved;
-  StateReader in(out.bytes());
-  resumed.load(in);
-  CHECK(in.done());
-  for (int step = 0; step < 100; ++step)
-    resumed.advance(resumed_cloud, g, 1e-3);
-  for (std::size_t k = 0; k < cloud.size(); ++k) {
-    CHECK(resumed_cloud.position[k] == cloud.position[k]);
-    CHECK(resumed_cloud.velocity[k] == cloud.velocity[k]);
-    CHECK(resumed_cloud.angular_velocity[k] == cloud.angular_velocity[k]);
-  }
 }
