@@ -1,6 +1,6 @@
 // DEM parameters (docs/method.md section 4): linear spring-dashpot with Coulomb friction, Cundall &
 // Strack (1979), Geotechnique 29:47. Forces are per metre of depth in 2D, so stiffnesses are in N/m
-// per metre depth (= Pa).
+// per metre depth (= Pa); in 3D forces are in N and stiffnesses in N/m.
 //
 //   F_n = max(0, k_n delta + c_n d(delta)/dt),  c_n = 2 zeta sqrt(m* k_n),  m* = m_i m_j / (m_i +
 //   m_j) F_t = -k_t xi - c_t v_t, |F_t| <= mu F_n,   c_t = 2 zeta sqrt(m* k_t) zeta such that the
