@@ -49,9 +49,10 @@ struct TextbookCollision {
   }
 
   // Returns the number of colliding pairs seen.
-  std::size_t apply(ParticleCloud<2>& cloud, const NeighbourList<2>& list, double dt) const {
+  template <int D>
+  std::size_t apply(ParticleCloud<D>& cloud, const NeighbourList<D>& list, double dt) const {
     const std::size_t n = cloud.size();
-    std::vector<Vec<2>> du(n, Vec<2>::Zero());
+    std::vector<Vec<D>> du(n, Vec<D>::Zero());
     std::vector<int> hits(n, 0);
     for_each_particle(n, [&](std::size_t i) {
       if (cloud.kind[i] != ParticleKind::fluid)
@@ -65,7 +66,7 @@ struct TextbookCollision {
                              : kind_j == ParticleKind::fluid ? alpha_c
                                                              : alpha_c_wall;
         const double d_c = 0.5 * (L_i + L_j) - (1.0 - alpha) * std::min(L_i, L_j);
-        const Vec<2> r =
+        const Vec<D> r =
             cloud.position[j] - cloud.position[i]; // current positions, not the stored pair
         const double d2 = r.squaredNorm();
         if (d2 > d_c * d_c * (1.0 + 1e-12))
@@ -73,7 +74,7 @@ struct TextbookCollision {
         const double dist = std::sqrt(d2);
         if (dist >= d_c || dist <= 0.0)
           continue;
-        const Vec<2> e = r / dist;
+        const Vec<D> e = r / dist;
         const double approach = (cloud.velocity[j] - cloud.velocity[i]).dot(e);
         if (approach >= 0.0)
           continue;
@@ -98,7 +99,10 @@ struct TextbookCollision {
 struct NoCollision {
   static constexpr std::string_view name = "off";
   static constexpr std::string_view description = "no collision model";
-  std::size_t apply(ParticleCloud<2>&, const NeighbourList<2>&, double) const { return 0; }
+  template <int D>
+  std::size_t apply(ParticleCloud<D>&, const NeighbourList<D>&, double) const {
+    return 0;
+  }
 };
 
 } // namespace mpslab

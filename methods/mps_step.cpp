@@ -15,7 +15,8 @@ namespace {
 // A solid face leaves the fluid-grain pair out of the fluid row only (ppe_system.hpp): one-sided,
 // so no row scaling makes that matrix symmetric.
 // The density of the water: that of the fluid particles (0 in a cloud without fluid).
-double fluid_density(const ParticleCloud<2>& cloud) {
+template <int D>
+double fluid_density(const ParticleCloud<D>& cloud) {
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (cloud.kind[i] == ParticleKind::fluid)
       return cloud.density[i];
@@ -70,7 +71,8 @@ PolicyConflict policy_conflict(const MpsSettings& s) {
   return {};
 }
 
-MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
+template <int D>
+MpsStep<D>::MpsStep(const MpsSettings& settings, const ParticleCloud<D>& cloud)
     : settings_(settings), symmetry_(symmetry_of(settings)),
       pore_pressure_(std::visit([](const auto& p) { return p.pore; }, settings.soil_pressure)),
       head_form_(std::visit([](const auto& p) { return p.head_form; }, settings.soil_pressure)),
@@ -85,7 +87,7 @@ MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
   exact.skin = 0.0;
   if (const PolicyConflict conflict = policy_conflict(settings_); !conflict.key.empty())
     throw std::invalid_argument(conflict.message);
-  ref_ = reference_values<2>(settings_.operators.radius, settings_.operators.weight, cloud, exact);
+  ref_ = reference_values<D>(settings_.operators.radius, settings_.operators.weight, cloud, exact);
   // A particle that sees nothing on its reference arrangement has no operators (its n0 divides):
   // a grain much larger than l0 under the uniform radius, whose fluid starts beyond re_n l0.
   for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -99,7 +101,8 @@ MpsStep::MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud)
           to_string(cloud.kind[i]), i, cloud.diameter[i], settings_.operators.neighbours.l0));
 }
 
-bool MpsStep::update_neighbours(const ParticleCloud<2>& cloud) {
+template <int D>
+bool MpsStep<D>::update_neighbours(const ParticleCloud<D>& cloud) {
   // The stored pairs stay complete while no particle moved more than half the skin since the
   // search; a pair beyond its radius has zero weights, and the pairs are in increasing j, so the
   // operators give the same numbers from a refreshed list as from a fresh search.
@@ -113,7 +116,7 @@ bool MpsStep::update_neighbours(const ParticleCloud<2>& cloud) {
              }) < n;
   }
   if (search) {
-    build_neighbour_list<2>(ops.radius, ops.weight, cloud, ops.neighbours, list_);
+    build_neighbour_list<D>(ops.radius, ops.weight, cloud, ops.neighbours, list_);
     list_origin_ = cloud.position;
     return true;
   }
@@ -126,7 +129,8 @@ bool MpsStep::update_neighbours(const ParticleCloud<2>& cloud) {
   return false;
 }
 
-StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, double time) {
+template <int D>
+StepReport MpsStep<D>::advance(ParticleCloud<D>& cloud, double dt, long step, double time) {
   StepReport report;
   const std::size_t n = cloud.size();
   u_start_ = cloud.velocity;
@@ -152,7 +156,7 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
       else if (head_form_ && kind == ParticleKind::fluid && soil_in_range(cloud, list_.of(i)))
         own_reference_[i] = 2;
       if (own_reference_[i])
-        n_start_[i] = number_density_of<2>(list_.of(i));
+        n_start_[i] = number_density_of<D>(list_.of(i));
     });
   }
   explicit_phase(cloud, dt);
@@ -184,10 +188,11 @@ StepReport MpsStep::advance(ParticleCloud<2>& cloud, double dt, long step, doubl
   return report;
 }
 
-void MpsStep::detect_surface(const ParticleCloud<2>& cloud) {
+template <int D>
+void MpsStep<D>::detect_surface(const ParticleCloud<D>& cloud) {
   const std::size_t n = cloud.size();
   n_.assign(n, 0.0);
-  mpslab::number_density<2>(list_, n_);
+  mpslab::number_density<D>(list_, n_);
   surface_.assign(n, 0);
   std::visit([&](const auto& fs) { detect_free_surface(fs, cloud, list_, ref_, n_, surface_); },
              settings_.operators.free_surface);
@@ -195,7 +200,8 @@ void MpsStep::detect_surface(const ParticleCloud<2>& cloud) {
     clear_pore_water_surface(cloud, list_, surface_, wet_);
 }
 
-void MpsStep::shifting_phase(ParticleCloud<2>& cloud, StepReport& report) {
+template <int D>
+void MpsStep<D>::shifting_phase(ParticleCloud<D>& cloud, StepReport& report) {
   std::visit(
       [&](const auto& shifting) {
         if constexpr (std::remove_cvref_t<decltype(shifting)>::active) {
@@ -214,10 +220,11 @@ void MpsStep::shifting_phase(ParticleCloud<2>& cloud, StepReport& report) {
       settings_.shifting);
 }
 
-void MpsStep::explicit_phase(ParticleCloud<2>& cloud, double dt) {
+template <int D>
+void MpsStep<D>::explicit_phase(ParticleCloud<D>& cloud, double dt) {
   Stopwatch watch(times_.explicit_step);
   const std::size_t n = cloud.size();
-  lap_u_.assign(n, Vec<2>::Zero());
+  lap_u_.assign(n, Vec<D>::Zero());
   const double nu_l = settings_.fluid_viscosity, nu_mix = settings_.soil_viscosity;
   auto nu = [&](std::size_t i, std::size_t j) {
     return cloud.kind[i] == ParticleKind::soil || cloud.kind[j] == ParticleKind::soil ? nu_mix
@@ -225,14 +232,15 @@ void MpsStep::explicit_phase(ParticleCloud<2>& cloud, double dt) {
   };
   std::visit(
       [&](const auto& lap) {
-        laplacian<std::remove_cvref_t<decltype(lap)>, 2>(lap, cloud, list_, ref_, cloud.velocity,
+        laplacian<std::remove_cvref_t<decltype(lap)>, D>(lap, cloud, list_, ref_, cloud.velocity,
                                                          lap_u_, nu);
       },
       settings_.operators.laplacian);
-  const Vec<2> g(0.0, -settings_.gravity);
+  Vec<D> g = Vec<D>::Zero();
+  g[1] = -settings_.gravity;
   // Under pore_pressure the soil keeps its DEM velocity in the PPE; its explicit acceleration goes
   // to DEM with the pressure part (soil_pressure.hpp).
-  a_explicit_.assign(n, Vec<2>::Zero());
+  a_explicit_.assign(n, Vec<D>::Zero());
   for_each_particle(n, [&](std::size_t i) {
     if (!takes_acceleration(cloud.kind[i])) {
       cloud.velocity[i].setZero();
@@ -247,5 +255,8 @@ void MpsStep::explicit_phase(ParticleCloud<2>& cloud, double dt) {
       cloud.position[i] += dt * cloud.velocity[i];
   });
 }
+
+template class MpsStep<2>;
+template class MpsStep<3>;
 
 } // namespace mpslab

@@ -21,6 +21,7 @@
 #include "methods/ppe_system.hpp"
 #include "methods/state_archive.hpp"
 #include "methods/step_policy_concepts.hpp"
+#include "methods/tank_bounds.hpp"
 #include "operators/policies.hpp"
 
 #include <memory>
@@ -29,14 +30,6 @@
 #include <vector>
 
 namespace mpslab {
-
-// The tank's extent, for escape and wall-penetration checks (inner faces x = 0, x = width, y = 0).
-struct TankBounds {
-  double width = 1.0;
-  double height = 1.0;
-  double wall_thickness = 0.0; // wall + dummy layers, m
-  double margin = 0.5;         // beyond the walls or above the top by more than this: escaped
-};
 
 struct MpsSettings {
   OperatorPolicies operators;
@@ -103,19 +96,21 @@ struct PhaseTimes {
          solve = 0, correction = 0;
 };
 
+// The step in D = 2 or 3 dimensions (y is vertical; gravity along -y). Instantiated for both.
+template <int D>
 class MpsStep {
 public:
-  MpsStep(const MpsSettings& settings, const ParticleCloud<2>& cloud);
+  MpsStep(const MpsSettings& settings, const ParticleCloud<D>& cloud);
 
   // Advances fluid by dt; soil velocities and positions are left as they were (see
   // hydrodynamic_acceleration).
-  StepReport advance(ParticleCloud<2>& cloud, double dt, long step_index, double time);
+  StepReport advance(ParticleCloud<D>& cloud, double dt, long step_index, double time);
 
-  const std::vector<Vec<2>>& hydrodynamic_acceleration() const { return a_hydro_; }
+  const std::vector<Vec<D>>& hydrodynamic_acceleration() const { return a_hydro_; }
   const std::vector<double>& number_density() const { return n_; }
   const std::vector<char>& surface() const { return surface_; }
   const ReferenceValues& reference() const { return ref_; }
-  const NeighbourList<2>& neighbours() const { return list_; }
+  const NeighbourList<D>& neighbours() const { return list_; }
   const PpeSystem& last_system() const { return system_; }
   const PhaseTimes& times() const { return times_; }
   const MpsSettings& settings() const { return settings_; }
@@ -136,19 +131,19 @@ public:
 
 private:
   // n_ and surface_ at the current positions (number density, then the free-surface policy).
-  void detect_surface(const ParticleCloud<2>& cloud);
+  void detect_surface(const ParticleCloud<D>& cloud);
   // Particle shifting at r^n (particle_shifting.hpp); refreshes the list after a shift.
-  void shifting_phase(ParticleCloud<2>& cloud, StepReport& report);
-  void explicit_phase(ParticleCloud<2>& cloud, double dt);
-  void pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step,
+  void shifting_phase(ParticleCloud<D>& cloud, StepReport& report);
+  void explicit_phase(ParticleCloud<D>& cloud, double dt);
+  void pressure_phase(ParticleCloud<D>& cloud, double dt, StepReport& report, long step,
                       double time);
-  void correction_phase(ParticleCloud<2>& cloud, double dt);
+  void correction_phase(ParticleCloud<D>& cloud, double dt);
   // Refreshes the neighbour list at the current positions, or searches again when a particle moved
   // more than half the skin since the last search; returns true after a search.
-  bool update_neighbours(const ParticleCloud<2>& cloud);
-  std::size_t remove_escaped(ParticleCloud<2>& cloud, long step, double time,
+  bool update_neighbours(const ParticleCloud<D>& cloud);
+  std::size_t remove_escaped(ParticleCloud<D>& cloud, long step, double time,
                              std::size_t& reflected);
-  void check_finite(const ParticleCloud<2>& cloud, long step, double time) const;
+  void check_finite(const ParticleCloud<D>& cloud, long step, double time) const;
 
   MpsSettings settings_;
   MatrixSymmetry symmetry_;
@@ -158,12 +153,12 @@ private:
   bool solid_face_; // settings_.soil_boundary is SolidFaceSoilBoundary (soil_boundary.hpp)
   std::unique_ptr<LinearSolver> solver_;
   ReferenceValues ref_;
-  NeighbourList<2> list_;
-  std::vector<Vec<2>> list_origin_; // positions at the last search
+  NeighbourList<D> list_;
+  std::vector<Vec<D>> list_origin_; // positions at the last search
   PpeSystem system_;
   std::vector<double> n_, n_start_, div_, lap_coefficient_, ppe_density_;
   std::vector<char> surface_, own_reference_, face_, wet_; // face_: solid_face soil
-  std::vector<Vec<2>> u_start_, r_start_, lap_u_, grad_p_, a_hydro_, a_explicit_;
+  std::vector<Vec<D>> u_start_, r_start_, lap_u_, grad_p_, a_hydro_, a_explicit_;
   PhaseTimes times_;
 };
 

@@ -12,8 +12,9 @@
 
 namespace mpslab {
 
-void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& report, long step,
-                             double time) {
+template <int D>
+void MpsStep<D>::pressure_phase(ParticleCloud<D>& cloud, double dt, StepReport& report, long step,
+                                double time) {
   const std::size_t n = cloud.size();
   const auto& ops = settings_.operators;
   {
@@ -67,7 +68,7 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
             rho = ppe_density_;
           }
           auto factor = [&](std::size_t i, std::size_t j) { return density.factor(rho, i, j); };
-          auto weight = [&](const NeighbourPair<2>& pair) { return lap.pair_weight(pair); };
+          auto weight = [&](const NeighbourPair<D>& pair) { return lap.pair_weight(pair); };
           assemble_ppe(cloud, list_, lap_coefficient_, weight, constraint.diagonal(dt), source,
                        factor, face_,
                        at_interface ? std::span<const char>(surface_) : std::span<const char>(),
@@ -106,10 +107,11 @@ void MpsStep::pressure_phase(ParticleCloud<2>& cloud, double dt, StepReport& rep
   });
 }
 
-void MpsStep::correction_phase(ParticleCloud<2>& cloud, double dt) {
+template <int D>
+void MpsStep<D>::correction_phase(ParticleCloud<D>& cloud, double dt) {
   Stopwatch watch(times_.correction);
   const std::size_t n = cloud.size();
-  grad_p_.assign(n, Vec<2>::Zero());
+  grad_p_.assign(n, Vec<D>::Zero());
   std::visit(
       [&](const auto& g) {
         pressure_gradient(g, cloud, list_, ref_, cloud.pressure, grad_p_);
@@ -122,11 +124,14 @@ void MpsStep::correction_phase(ParticleCloud<2>& cloud, double dt) {
   for_each_particle(n, [&](std::size_t i) {
     if (!takes_acceleration(cloud.kind[i]))
       return;
-    const Vec<2> du = -(dt / cloud.density[i]) * grad_p_[i];
+    const Vec<D> du = -(dt / cloud.density[i]) * grad_p_[i];
     cloud.velocity[i] += du;
     if (moves_with_fluid(cloud.kind[i]))
       cloud.position[i] += dt * du;
   });
 }
+
+template class MpsStep<2>;
+template class MpsStep<3>;
 
 } // namespace mpslab

@@ -7,7 +7,8 @@
 
 namespace mpslab {
 
-void MpsStep::remove_particles(const std::vector<char>& removed) {
+template <int D>
+void MpsStep<D>::remove_particles(const std::vector<char>& removed) {
   auto keep = [&](auto& v) {
     std::size_t out = 0;
     for (std::size_t i = 0; i < v.size(); ++i)
@@ -25,7 +26,8 @@ void MpsStep::remove_particles(const std::vector<char>& removed) {
   list_origin_.clear(); // particle indices changed: search again at the next step
 }
 
-void MpsStep::release_work_memory() {
+template <int D>
+void MpsStep<D>::release_work_memory() {
   auto release = [](auto&... v) { ((std::remove_reference_t<decltype(v)>().swap(v)), ...); };
   release(list_.offset, list_.pairs, list_origin_, div_, lap_coefficient_, n_start_, u_start_,
           r_start_, lap_u_, grad_p_, a_explicit_, own_reference_, ppe_density_, wet_);
@@ -33,7 +35,8 @@ void MpsStep::release_work_memory() {
   system_ = PpeSystem{};
 }
 
-void MpsStep::save(StateWriter& out) const {
+template <int D>
+void MpsStep<D>::save(StateWriter& out) const {
   out.put(ref_.l0);
   out.put(ref_.re_n);
   out.put(ref_.averaged_radius);
@@ -41,12 +44,16 @@ void MpsStep::save(StateWriter& out) const {
     out.put(*v);
 }
 
-void MpsStep::load(StateReader& in) {
+template <int D>
+void MpsStep<D>::load(StateReader& in) {
   in.get(ref_.l0);
   in.get(ref_.re_n);
   in.get(ref_.averaged_radius);
   for (auto* v : {&ref_.n0, &ref_.n0_lap, &ref_.lambda0, &ref_.N0, &ref_.V0, &ref_.V0_scaled})
     in.get(*v);
 }
+
+template class MpsStep<2>;
+template class MpsStep<3>;
 
 } // namespace mpslab

@@ -59,9 +59,9 @@ struct FickianShifting {
   // particle is in range, and the inward surface normal, unnormalised: the concentration gradient
   // at the wider Laplacian radius, where the missing half-space outweighs the local disorder that
   // grad C at re_n measures (with grad C itself the tangential part of dr would be nothing).
-  void apply(ParticleCloud<2>& cloud, const NeighbourList<2>& list, const ReferenceValues& ref,
+  template <int D>
+  void apply(ParticleCloud<D>& cloud, const NeighbourList<D>& list, const ReferenceValues& ref,
              std::span<const char> surface, double l0) const {
-    constexpr int D = 2;
     const std::size_t n = cloud.size();
     std::vector<Vec<D>> shift(n, Vec<D>::Zero());
     for_each_particle(n, [&](std::size_t i) {

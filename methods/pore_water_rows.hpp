@@ -22,7 +22,8 @@
 namespace mpslab {
 
 // Whether particle i has a soil particle within its number-density radius.
-inline bool soil_in_range(const ParticleCloud<2>& cloud, const NeighbourRange<2>& pairs) {
+template <int D>
+bool soil_in_range(const ParticleCloud<D>& cloud, const NeighbourRange<D>& pairs) {
   for (const auto& pair : pairs)
     if (pair.w_n > 0.0 && cloud.kind[pair.j] == ParticleKind::soil)
       return true;
@@ -30,8 +31,8 @@ inline bool soil_in_range(const ParticleCloud<2>& cloud, const NeighbourRange<2>
 }
 
 // Whether particle i has a neighbour j within its Laplacian radius for which chosen(j) holds.
-template <class Chosen>
-bool laplacian_neighbour(const NeighbourRange<2>& pairs, const Chosen& chosen) {
+template <int D, class Chosen>
+bool laplacian_neighbour(const NeighbourRange<D>& pairs, const Chosen& chosen) {
   for (const auto& pair : pairs)
     if (pair.w_lap > 0.0 && chosen(static_cast<std::size_t>(pair.j)))
       return true;
@@ -45,8 +46,9 @@ bool laplacian_neighbour(const NeighbourRange<2>& pairs, const Chosen& chosen) {
 // submerged pile is wet (its members far from any pore water included), a pile standing out of
 // the water is wet only below the water's contact, and spray (which is free surface) wets
 // nothing. A dry row keeps the ordinary surface test and p = 0.
-inline void mark_wet_soil(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
-                          std::span<const char> surface, std::vector<char>& wet) {
+template <int D>
+void mark_wet_soil(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
+                   std::span<const char> surface, std::vector<char>& wet) {
   const std::size_t n = cloud.size();
   wet.assign(n, 0);
   std::vector<char> candidate(n, 0);
@@ -83,8 +85,9 @@ inline void mark_wet_soil(const ParticleCloud<2>& cloud, const NeighbourList<2>&
 // problem with no solution for a general source (a droplet of spray on a dry pile, say). Such a
 // set that holds a row of `cleared` gets the flags of its cleared rows back; a set the ordinary
 // surface test already left unanchored is not this rule's business.
-inline void restore_unanchored_surface(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
-                                       std::span<const char> cleared, std::vector<char>& surface) {
+template <int D>
+void restore_unanchored_surface(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
+                                std::span<const char> cleared, std::vector<char>& surface) {
   const std::size_t n = cloud.size();
   std::vector<char> seen(n, 0);
   std::vector<std::size_t> members, front;
@@ -123,8 +126,9 @@ inline void restore_unanchored_surface(const ParticleCloud<2>& cloud, const Neig
 // pore-water row (a wet row, or a fluid particle with soil in range and a wet row within its
 // Laplacian radius), and gives back the flags of a cleared set that no free-surface row anchors
 // (restore_unanchored_surface).
-inline void clear_pore_water_surface(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
-                                     std::vector<char>& surface, std::vector<char>& wet) {
+template <int D>
+void clear_pore_water_surface(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
+                              std::vector<char>& surface, std::vector<char>& wet) {
   mark_wet_soil(cloud, list, surface, wet);
   std::vector<char> cleared(cloud.size(), 0);
   for_each_particle(cloud.size(), [&](std::size_t i) {
@@ -143,8 +147,8 @@ inline void clear_pore_water_surface(const ParticleCloud<2>& cloud, const Neighb
 
 // Adds rho_w g sum_j a_ij (y_j - y_i) to the right-hand side of every row whose particle is marked
 // by `in_head_form`; `weight` and `factor` are those the row was assembled with.
-template <class Rows, class Weight, class Factor>
-void add_piezometric_head(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+template <int D, class Rows, class Weight, class Factor>
+void add_piezometric_head(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
                           std::span<const char> face, const Rows& in_head_form, double rho_w_g,
                           const Weight& weight, const Factor& factor, PpeSystem& system) {
   for_each_particle(system.particle_of.size(), [&](std::size_t row) {

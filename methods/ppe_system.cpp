@@ -27,7 +27,8 @@ void sort_by_key(const std::vector<int>& key, int bins, std::vector<int>& order,
 
 } // namespace
 
-std::vector<int> order_in_lattice(const ParticleCloud<2>& cloud, std::span<const int> particles) {
+template <int D>
+std::vector<int> order_in_lattice(const ParticleCloud<D>& cloud, std::span<const int> particles) {
   const std::size_t m = particles.size();
   std::vector<int> order(m), scratch, count;
   for (std::size_t k = 0; k < m; ++k)
@@ -35,21 +36,22 @@ std::vector<int> order_in_lattice(const ParticleCloud<2>& cloud, std::span<const
   if (m < 2)
     return order;
   double h = std::numeric_limits<double>::infinity();
-  Vec<2> low = cloud.position[static_cast<std::size_t>(particles[0])], high = low;
+  Vec<D> low = cloud.position[static_cast<std::size_t>(particles[0])], high = low;
   for (int i : particles) {
     const auto at = static_cast<std::size_t>(i);
     h = std::min(h, cloud.diameter[at]);
     low = low.cwiseMin(cloud.position[at]);
     high = high.cwiseMax(cloud.position[at]);
   }
-  // Each particle's bin on both axes (a parallel loop: the floors are the costly part), then two
-  // counting passes: x, then (stably) y, i.e. particles of bins bottom-up, each left to right. The
+  // Each particle's bin on every axis (a parallel loop: the floors are the costly part), then one
+  // counting pass per axis: x, then (stably) y (and z), i.e. in 2-D particles of bins bottom-up,
+  // each left to right; in 3-D slabs of z, each bottom-up. The
   // bins start half a width below the lowest centre, so a lattice of spacing h has its centres in
   // the middle of the bins, not on their edges.
   const double most_bins = 4.0 * static_cast<double>(m) + 16.0;
-  std::array<double, 2> origin{}, per_width{};
-  std::array<int, 2> bins{};
-  for (int a : {0, 1}) {
+  std::array<double, D> origin{}, per_width{};
+  std::array<int, D> bins{};
+  for (int a = 0; a < D; ++a) {
     const double extent = high[a] - low[a];
     if (!std::isfinite(extent) || !(h > 0.0)) { // a blown-up cloud: one bin (the given order)
       origin[a] = 0.0;
@@ -62,21 +64,23 @@ std::vector<int> order_in_lattice(const ParticleCloud<2>& cloud, std::span<const
     per_width[a] = 1.0 / width;
     bins[a] = static_cast<int>(std::floor((high[a] - origin[a]) * per_width[a])) + 1;
   }
-  std::array<std::vector<int>, 2> key{std::vector<int>(m), std::vector<int>(m)};
+  std::array<std::vector<int>, D> key;
+  key.fill(std::vector<int>(m));
   for_each_particle(m, [&](std::size_t k) {
-    const Vec<2>& x = cloud.position[static_cast<std::size_t>(particles[k])];
-    for (int a : {0, 1}) {
+    const Vec<D>& x = cloud.position[static_cast<std::size_t>(particles[k])];
+    for (int a = 0; a < D; ++a) {
       const double at = std::floor((x[a] - origin[a]) * per_width[a]);
       // (a NaN goes to bin 0)
       key[a][k] = !(at > 0.0) ? 0 : at >= bins[a] - 1 ? bins[a] - 1 : static_cast<int>(at);
     }
   });
-  for (int a : {0, 1})
+  for (int a = 0; a < D; ++a)
     sort_by_key(key[a], bins[a], order, scratch, count);
   return order;
 }
 
-void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+template <int D>
+void number_ppe_unknowns(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
                          std::span<const char> surface, std::span<const char> face,
                          bool surface_unknowns, PpeSystem& system) {
   const std::size_t n = cloud.size();
@@ -100,5 +104,14 @@ void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& 
     }
   system.lattice_order = order_in_lattice(cloud, system.particle_of); // positions = rows
 }
+
+template std::vector<int> order_in_lattice<2>(const ParticleCloud<2>&, std::span<const int>);
+template std::vector<int> order_in_lattice<3>(const ParticleCloud<3>&, std::span<const int>);
+template void number_ppe_unknowns<2>(const ParticleCloud<2>&, const NeighbourList<2>&,
+                                     std::span<const char>, std::span<const char>, bool,
+                                     PpeSystem&);
+template void number_ppe_unknowns<3>(const ParticleCloud<3>&, const NeighbourList<3>&,
+                                     std::span<const char>, std::span<const char>, bool,
+                                     PpeSystem&);
 
 } // namespace mpslab

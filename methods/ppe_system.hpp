@@ -47,12 +47,14 @@ struct PpeSystem {
 // Cholesky preconditioners, which need fewer iterations in it than in the particle order once the
 // flow has deformed the particles' rows, and row ranges in it are horizontal slabs of the domain
 // with short cuts between them (row_range_partition.hpp).
-std::vector<int> order_in_lattice(const ParticleCloud<2>& cloud, std::span<const int> particles);
+template <int D>
+std::vector<int> order_in_lattice(const ParticleCloud<D>& cloud, std::span<const int> particles);
 
 // A pair that enters row i: a Laplacian neighbour, not dummy, and not a solid face seen from a
 // fluid row (face empty: no faces).
-inline bool ppe_pair_counted(const ParticleCloud<2>& cloud, std::span<const char> face,
-                             std::size_t i, const NeighbourPair<2>& pair) {
+template <int D>
+bool ppe_pair_counted(const ParticleCloud<D>& cloud, std::span<const char> face, std::size_t i,
+                      const NeighbourPair<D>& pair) {
   if (!(pair.w_lap > 0.0) || cloud.kind[pair.j] == ParticleKind::dummy)
     return false;
   return face.empty() || !face[pair.j] || cloud.kind[i] != ParticleKind::fluid;
@@ -62,7 +64,8 @@ inline bool ppe_pair_counted(const ParticleCloud<2>& cloud, std::span<const char
 // solid face), and with at least one counted pair; numbers them in particle order (so that each row
 // is assembled sorted from the pairs, which come in increasing j) and lists the rows in the lattice
 // order of their particles (order_in_lattice) for the solvers that order their preconditioner.
-void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+template <int D>
+void number_ppe_unknowns(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
                          std::span<const char> surface, std::span<const char> face,
                          bool surface_unknowns, PpeSystem& system);
 
@@ -70,8 +73,8 @@ void number_ppe_unknowns(const ParticleCloud<2>& cloud, const NeighbourList<2>& 
 // at_reference), diagonal the alpha / dt^2 term, factor(i, j) the pair density factor, face the
 // solid faces (or empty), interface the particles whose row is the interface condition (or empty:
 // none).
-template <class Weight, class Source, class Factor>
-void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
+template <int D, class Weight, class Source, class Factor>
+void assemble_ppe(const ParticleCloud<D>& cloud, const NeighbourList<D>& list,
                   std::span<const double> c, const Weight& weight, double diagonal,
                   const Source& source, const Factor& factor, std::span<const char> face,
                   std::span<const char> interface, PpeSystem& system) {
@@ -101,7 +104,7 @@ void assemble_ppe(const ParticleCloud<2>& cloud, const NeighbourList<2>& list,
     const std::size_t i = system.particle_of[row];
     const bool boundary_row = !interface.empty() && interface[i];
     double diag = boundary_row ? 0.0 : diagonal / c[i];
-    Vec<2> moment = Vec<2>::Zero(); // sum_j a_ij f_ij r_ij, for a boundary row
+    Vec<D> moment = Vec<D>::Zero(); // sum_j a_ij f_ij r_ij, for a boundary row
     int at = outer[row], diagonal_at = -1, last = -1;
     bool sorted = true;
     for (const auto& pair : list.of(i)) {

@@ -46,15 +46,15 @@ public:
 
   ParticleCloud<2>& cloud() { return cloud_; }
   const ParticleCloud<2>& cloud() const { return cloud_; }
-  MpsStep& step() { return step_; }
-  const MpsStep& step() const { return step_; }
+  MpsStep<2>& step() { return step_; }
+  const MpsStep<2>& step() const { return step_; }
   SoilIntegrator* soil() { return soil_.get(); }
   const SoilIntegrator* soil() const { return soil_.get(); }
 
 private:
   ParticleCloud<2> cloud_;
   std::unique_ptr<SoilIntegrator> soil_;
-  MpsStep step_; // built on cloud_: after it
+  MpsStep<2> step_; // built on cloud_: after it
   TimeStepSettings time_step_;
   double l0_;
   double time_ = 0.0;

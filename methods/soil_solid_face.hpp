@@ -25,14 +25,14 @@ namespace mpslab {
 template <class Gradient>
 constexpr bool mirrors_solid_face = Gradient::mirrors_solid_face;
 
-template <class Gradient>
-void apply_solid_face(const Gradient& policy, const ParticleCloud<2>& cloud,
-                      const NeighbourList<2>& list, const ReferenceValues& ref,
+template <int D, class Gradient>
+void apply_solid_face(const Gradient& policy, const ParticleCloud<D>& cloud,
+                      const NeighbourList<D>& list, const ReferenceValues& ref,
                       std::span<const char> face, std::span<const double> p,
-                      std::span<Vec<2>> grad) {
+                      std::type_identity_t<std::span<Vec<D>>> grad) {
   const std::size_t n = cloud.size();
   std::vector<double> p_hat(n), scratch(p.begin(), p.end());
-  minimum_neighbour_pressure<2>(cloud, list, p, p_hat);
+  minimum_neighbour_pressure<D>(cloud, list, p, p_hat);
   // The faces' own gradients without their fluid pairs.
   for (std::size_t g = 0; g < n; ++g) {
     if (!face[g])
@@ -40,7 +40,7 @@ void apply_solid_face(const Gradient& policy, const ParticleCloud<2>& cloud,
     for (const auto& pair : list.of(g))
       if (cloud.kind[pair.j] == ParticleKind::fluid)
         scratch[pair.j] = p_hat[g];
-    grad[g] = policy.template at<2>(g, list.of(g), scratch, p_hat, ref);
+    grad[g] = policy.template at<D>(g, list.of(g), scratch, p_hat, ref);
     for (const auto& pair : list.of(g))
       scratch[pair.j] = p[pair.j];
   }
@@ -65,7 +65,7 @@ void apply_solid_face(const Gradient& policy, const ParticleCloud<2>& cloud,
     for (const auto& pair : pairs)
       if (face[pair.j])
         scratch[pair.j] = p[i];
-    grad[i] = policy.template at<2>(i, pairs, scratch, p_hat, ref);
+    grad[i] = policy.template at<D>(i, pairs, scratch, p_hat, ref);
     // Each face's own pair term, the others' pressures at p^_i.
     const double V_i = cloud.diameter[i] * cloud.diameter[i];
     for (const auto& face_pair : pairs) {
@@ -74,7 +74,7 @@ void apply_solid_face(const Gradient& policy, const ParticleCloud<2>& cloud,
         continue;
       for (const auto& pair : pairs)
         scratch[pair.j] = static_cast<std::size_t>(pair.j) == g ? p[i] : hat;
-      const Vec<2> term = policy.template at<2>(i, pairs, scratch, p_hat, ref);
+      const Vec<D> term = policy.template at<D>(i, pairs, scratch, p_hat, ref);
       const double V_g = cloud.diameter[g] * cloud.diameter[g];
       grad[g] -= (V_i / V_g) * term;
     }

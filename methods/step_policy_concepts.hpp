@@ -11,7 +11,8 @@
 //   soil_pressure      pore, head_form;
 //   soil_boundary      solid_face;
 //   shifting           active, and apply(cloud, list, ref, surface, l0) when active;
-//   wall_penetration   reflects, and apply(cloud, width, height, wall_thickness, l0) when it does.
+//   wall_penetration   reflects, and apply(cloud, tank, l0) when it does.
+// The cloud and list members are checked in 2-D and 3-D.
 #pragma once
 
 #include "methods/step_policies.hpp"
@@ -38,11 +39,15 @@ concept ConstraintPolicyType = NamedPolicy<P> && requires(const P& p, double x) 
   { p.diagonal(x) } -> std::convertible_to<double>;
 };
 
-template <class P>
-concept CollisionPolicyType = NamedPolicy<P> &&
-    requires(const P& p, ParticleCloud<2>& cloud, const NeighbourList<2>& list, double dt) {
+template <class P, int D>
+concept CollisionPolicyFor = requires(const P& p, ParticleCloud<D>& cloud,
+                                      const NeighbourList<D>& list, double dt) {
   { p.apply(cloud, list, dt) } -> std::convertible_to<std::size_t>;
 };
+
+template <class P>
+concept CollisionPolicyType =
+    NamedPolicy<P> && CollisionPolicyFor<P, 2> && CollisionPolicyFor<P, 3>;
 
 template <class P>
 concept PpeDensityPolicyType = NamedPolicy<P> &&
@@ -77,19 +82,28 @@ concept SoilBoundaryPolicyType = NamedPolicy<P> && requires {
   { P::solid_face } -> std::convertible_to<bool>;
 };
 
+template <class P, int D>
+concept ShiftingPolicyFor = requires(const P& p, ParticleCloud<D>& cloud,
+                                     const NeighbourList<D>& list, const ReferenceValues& ref,
+                                     std::span<const char> surface, double l0) {
+  p.apply(cloud, list, ref, surface, l0);
+};
+
 template <class P>
 concept ShiftingPolicyType = NamedPolicy<P> && requires {
   { P::active } -> std::convertible_to<bool>;
-} &&(!P::active || requires(const P& p, ParticleCloud<2>& cloud, const NeighbourList<2>& list,
-                            const ReferenceValues& ref, std::span<const char> surface,
-                            double l0) { p.apply(cloud, list, ref, surface, l0); });
+} &&(!P::active || (ShiftingPolicyFor<P, 2> && ShiftingPolicyFor<P, 3>));
+
+template <class P, int D>
+concept WallPenetrationPolicyFor = requires(const P& p, ParticleCloud<D>& cloud,
+                                            const TankBounds& tank, double l0) {
+  { p.apply(cloud, tank, l0) } -> std::convertible_to<std::size_t>;
+};
 
 template <class P>
 concept WallPenetrationPolicyType = NamedPolicy<P> && requires {
   { P::reflects } -> std::convertible_to<bool>;
-} &&(!P::reflects || requires(const P& p, ParticleCloud<2>& cloud, double x) {
-  { p.apply(cloud, x, x, x, x) } -> std::convertible_to<std::size_t>;
-});
+} &&(!P::reflects || (WallPenetrationPolicyFor<P, 2> && WallPenetrationPolicyFor<P, 3>));
 
 template <class P>
 struct fits_constraint : std::bool_constant<ConstraintPolicyType<P>> {};

@@ -11,9 +11,11 @@
 //            velocity reversed and scaled by the restitution e, u_n' = -e u_n: the first row
 //            acts as the impermeable plane of a reflective boundary (as in the mirror boundaries
 //            of particle methods; Monaghan, Rep. Prog. Phys. 68 (2005) 1703, section 5.1), for
-//            the rectangular tank's two side walls and floor. The open top is untouched.
+//            the rectangular tank's walls (x = 0, x = W, the floor y = 0, and in 3-D z = 0 and
+//            z = depth). The open top is untouched.
 #pragma once
 
+#include "methods/tank_bounds.hpp"
 #include "operators/particle_cloud.hpp"
 #include "operators/policy_parameter.hpp"
 
@@ -43,19 +45,24 @@ struct WallReflection {
         "restitution e of a fluid particle reflected at the first wall row"}};
   }
 
-  // Tank inner faces x = 0, x = width, y = 0; walls up to height, wall_thickness thick. Only a
-  // particle inside a wall is reflected (one outside the tank, fallen over a wall, is the escape
-  // rule's). Returns the number of fluid particles reflected.
-  std::size_t apply(ParticleCloud<2>& cloud, double width, double height, double wall_thickness,
-                    double l0) const {
+  // Tank inner faces x = 0, x = width, y = 0 (and z = 0, z = depth in 3-D); walls up to height,
+  // wall_thickness thick. Only a particle inside a wall is reflected (one outside the tank, fallen
+  // over a wall, is the escape rule's). Returns the number of fluid particles reflected.
+  template <int D>
+  std::size_t apply(ParticleCloud<D>& cloud, const TankBounds& tank, double l0) const {
+    const double width = tank.width, height = tank.height, wall_thickness = tank.wall_thickness;
     const double left = -0.5 * l0, right = width + 0.5 * l0, floor = -0.5 * l0;
+    const double front = -0.5 * l0, back = tank.depth + 0.5 * l0;
     std::size_t reflected = 0;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       if (cloud.kind[i] != ParticleKind::fluid)
         continue;
-      Vec<2>& x = cloud.position[i];
-      Vec<2>& u = cloud.velocity[i];
-      const bool within_walls = x.x() > -wall_thickness && x.x() < width + wall_thickness;
+      Vec<D>& x = cloud.position[i];
+      Vec<D>& u = cloud.velocity[i];
+      bool within_walls = x.x() > -wall_thickness && x.x() < width + wall_thickness;
+      if constexpr (D == 3)
+        within_walls =
+            within_walls && x.z() > -wall_thickness && x.z() < tank.depth + wall_thickness;
       if (x.y() >= height || !within_walls || x.y() < -wall_thickness)
         continue; // over the top of a wall, or outside the tank: the escape rule's
       bool hit = false;
@@ -72,6 +79,17 @@ struct WallReflection {
         x.y() = 2 * floor - x.y();
         u.y() = u.y() < 0 ? -restitution * u.y() : u.y();
         hit = true;
+      }
+      if constexpr (D == 3) {
+        if (x.z() < front) {
+          x.z() = 2 * front - x.z();
+          u.z() = u.z() < 0 ? -restitution * u.z() : u.z();
+          hit = true;
+        } else if (x.z() > back) {
+          x.z() = 2 * back - x.z();
+          u.z() = u.z() > 0 ? -restitution * u.z() : u.z();
+          hit = true;
+        }
       }
       reflected += hit;
     }

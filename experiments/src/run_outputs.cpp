@@ -55,7 +55,7 @@ std::vector<double> series_row(const RunConfig& config, const ParticleCloud<2>& 
 }
 
 void write_due_snapshots(SnapshotWriter& snapshots, const std::vector<double>& times,
-                         std::size_t& next, const ParticleCloud<2>& cloud, const MpsStep& step,
+                         std::size_t& next, const ParticleCloud<2>& cloud, const MpsStep<2>& step,
                          double t) {
   while (next < times.size() && times[next] <= t + 1e-9) {
     std::vector<double> surface(cloud.size(), NAN); // NaN before the first free-surface test
@@ -78,7 +78,7 @@ std::vector<double> snapshot_times(const OutputConfig& output, double end) {
   return times;
 }
 
-void dump_ppe_system(const std::string& folder, const MpsStep& step) {
+void dump_ppe_system(const std::string& folder, const MpsStep<2>& step) {
   write_matrix_market(folder + "/ppe_A.mtx", step.last_system().A, step.last_system().symmetry);
   write_matrix_market_vector(folder + "/ppe_b.mtx", step.last_system().b);
   const auto& order = step.last_system().lattice_order;

@@ -21,7 +21,7 @@ std::vector<double> series_row(const RunConfig& config, const ParticleCloud<2>& 
                                std::size_t escaped, double t, double dt);
 // Writes the snapshots due by time t (those of `times` from index `next` on), advancing `next`.
 void write_due_snapshots(SnapshotWriter& snapshots, const std::vector<double>& times,
-                         std::size_t& next, const ParticleCloud<2>& cloud, const MpsStep& step,
+                         std::size_t& next, const ParticleCloud<2>& cloud, const MpsStep<2>& step,
                          double t);
 
 // The listed snapshot times and those of the interval (bounded in number by the config checks),
@@ -30,7 +30,7 @@ std::vector<double> snapshot_times(const OutputConfig& output, double end);
 
 // The PPE system of the last step, for outside tools and the solver tests (Matrix Market), and the
 // lattice order of its rows (0-based row numbers) that the solver was told.
-void dump_ppe_system(const std::string& folder, const MpsStep& step);
+void dump_ppe_system(const std::string& folder, const MpsStep<2>& step);
 
 // The positions of the fluid particles.
 std::vector<Vec<2>> fluid_positions(const ParticleCloud<2>& cloud);

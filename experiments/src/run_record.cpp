@@ -59,7 +59,7 @@ RunRecord::RunRecord(const RunConfig& config, const ParticleCloud<2>& initial) :
                           {"re_lap", p.re_lap}};
 }
 
-void RunRecord::describe_solver(const MpsStep& step) {
+void RunRecord::describe_solver(const MpsStep<2>& step) {
   summary_["ppe"]["solver"] = config_.solver.name;
   summary_["ppe"]["symmetry"] =
       step.symmetry() == MatrixSymmetry::symmetric ? "symmetric" : "general";
@@ -88,8 +88,8 @@ void RunRecord::add_timing(const std::string& key, const nlohmann::json& value) 
     summary_["timing"][key] = value;
 }
 
-void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil,
-                       const RunTotals& t) {
+void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep<2>& step,
+                       const SoilCoupling& soil, const RunTotals& t) {
   summary_["steps"] = t.steps;
   summary_["simulated_time"] = t.simulated_time;
   summary_["escaped"] = t.escaped;
@@ -131,7 +131,7 @@ void RunRecord::finish(const ParticleCloud<2>& cloud, const MpsStep& step, const
   soil_metrics(soil);
 }
 
-void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep& step,
+void RunRecord::validation(const ParticleCloud<2>& cloud, const MpsStep<2>& step,
                            const RunTotals& totals) {
   auto& v = summary_["validation"];
   const double l0 = config_.particles.l0;

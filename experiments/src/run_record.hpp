@@ -41,13 +41,13 @@ struct RunTotals {
 class RunRecord {
 public:
   RunRecord(const RunConfig& config, const ParticleCloud<2>& initial);
-  void describe_solver(const MpsStep& step);
+  void describe_solver(const MpsStep<2>& step);
   void add_step(const StepReport& report, double dt);
   void add_row(const std::vector<double>& row) { rows_.push_back(row); }
   void warn(const std::string& message);
   // summary.json timing.<key> (after finish); a null value is left out.
   void add_timing(const std::string& key, const nlohmann::json& value);
-  void finish(const ParticleCloud<2>& cloud, const MpsStep& step, const SoilCoupling& soil,
+  void finish(const ParticleCloud<2>& cloud, const MpsStep<2>& step, const SoilCoupling& soil,
               const RunTotals& totals);
   void write_summary(const std::string& path, const std::string& status, const std::string& reason);
   const nlohmann::json& summary() const { return summary_; }
@@ -55,7 +55,7 @@ public:
   void load(StateReader& in);
 
 private:
-  void validation(const ParticleCloud<2>& cloud, const MpsStep& step, const RunTotals& totals);
+  void validation(const ParticleCloud<2>& cloud, const MpsStep<2>& step, const RunTotals& totals);
   void soil_metrics(const SoilCoupling& soil);
 
   RunConfig config_;

@@ -101,7 +101,7 @@ RunOutcome execute(const RunConfig& config, const std::string& folder, RunSetup&
   }
   Simulation& simulation = *s.simulation;
   ParticleCloud<2>& cloud = simulation.cloud();
-  MpsStep& step = simulation.step();
+  MpsStep<2>& step = simulation.step();
   record.describe_solver(step);
   for (const double at : config.output.snapshot_times)
     if (at > config.time.end + 1e-12 && !s.from_checkpoint)

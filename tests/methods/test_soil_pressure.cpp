@@ -44,7 +44,7 @@ MpsSettings emps_settings() {
   return s;
 }
 
-double max_soil_deviation_from_gravity(const ParticleCloud<2>& cloud, const MpsStep& step) {
+double max_soil_deviation_from_gravity(const ParticleCloud<2>& cloud, const MpsStep<2>& step) {
   double worst = 0.0;
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (cloud.kind[i] == ParticleKind::soil)

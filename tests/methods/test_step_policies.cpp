@@ -134,7 +134,7 @@ TEMPLATE_LIST_TEST_CASE("wall penetration: only a fluid centre past a wall's fir
     cloud.add(ParticleKind::fluid, l0, 1000.0, Vec<2>(-0.05, 0.1), Vec<2>(0.0, 0.0)); // outside
     cloud.add(ParticleKind::wall, l0, 1000.0, Vec<2>(-0.5 * l0, -0.5 * l0));
     const TestType policy{};
-    CHECK(policy.apply(cloud, 0.2, 0.2, 3 * l0, l0) == 2);
+    CHECK(policy.apply(cloud, TankBounds{0.2, 0.2, 3 * l0}, l0) == 2);
     CHECK(cloud.position[0].y() == Approx(-0.3 * l0)); // mirrored across y = -l0/2
     CHECK(cloud.velocity[0].x() == 0.3);               // tangential kept
     CHECK(cloud.velocity[0].y() == Approx(2.0 * policy.restitution));
@@ -143,5 +143,18 @@ TEMPLATE_LIST_TEST_CASE("wall penetration: only a fluid centre past a wall's fir
     CHECK(cloud.position[2] == Vec<2>(0.1, 0.1));
     CHECK(cloud.position[3] == Vec<2>(-0.05, 0.1)); // beyond the wall: left to the escape rule
     CHECK(cloud.position[4] == Vec<2>(-0.5 * l0, -0.5 * l0)); // walls never move
+
+    // 3-D: the side walls z = 0 and z = depth reflect the same way.
+    ParticleCloud<3> box;
+    box.add(ParticleKind::fluid, l0, 1000.0, Vec<3>(0.1, 0.1, -0.7 * l0), Vec<3>(0.0, 0.0, -2.0));
+    box.add(ParticleKind::fluid, l0, 1000.0, Vec<3>(0.1, 0.1, 0.2 + 0.9 * l0),
+            Vec<3>(0.0, 0.0, 1.0));
+    box.add(ParticleKind::fluid, l0, 1000.0, Vec<3>(0.1, 0.1, 0.1), Vec<3>(0.0, 0.0, -1.0));
+    CHECK(policy.apply(box, TankBounds{0.2, 0.2, 3 * l0, 0.5, 0.2}, l0) == 2);
+    CHECK(box.position[0].z() == Approx(-0.3 * l0));
+    CHECK(box.velocity[0].z() == Approx(2.0 * policy.restitution));
+    CHECK(box.position[1].z() == Approx(0.2 + 0.1 * l0));
+    CHECK(box.velocity[1].z() == Approx(-policy.restitution));
+    CHECK(box.position[2] == Vec<3>(0.1, 0.1, 0.1));
   }
 }
