@@ -4,6 +4,7 @@
 // within a step, so each e is run for 10 onset phases over one step and the worst case is asserted:
 // within 1 % at dt_dem = t_c/50.
 #include "methods/soil_integrator.hpp"
+#include "tests/methods/dem_contact_run.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -43,16 +44,7 @@ double measured_restitution(const DemParameters& params, bool on_wall, double ph
   }
   dem::SoilIntegrator<3> soil(cloud, params, W, depth);
   REQUIRE(soil.dt_dem() == Approx(h).epsilon(1e-12));
-  const std::vector<Vec<3>> no_force(cloud.size(), Vec<3>::Zero());
-  bool touched = false;
-  for (int step = 0; step < 10000; ++step) {
-    soil.advance(cloud, no_force, soil.dt_dem());
-    touched = touched || soil.contact_count() > 0;
-    if (touched && soil.contact_count() == 0)
-      break;
-  }
-  REQUIRE(touched);
-  REQUIRE(soil.contact_count() == 0);
+  test::run_through_one_contact(soil, cloud);
   if (on_wall)
     return cloud.velocity[0].y() / v0;
   const Vec<3> relative = cloud.velocity[1] - cloud.velocity[0];

@@ -5,6 +5,7 @@
 // bounded by the undamped v0 sqrt(m*/k), and an overlap beyond max_overlap_fraction stops the run
 // with a message naming the particle and the wall.
 #include "methods/soil_integrator.hpp"
+#include "tests/methods/dem_contact_run.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -46,16 +47,7 @@ double measured_restitution(const DemParameters& params, bool on_wall, double ph
   }
   SoilIntegrator soil(cloud, params, W);
   REQUIRE(soil.dt_dem() == Approx(h).epsilon(1e-12));
-  const std::vector<Vec<2>> no_force(cloud.size(), Vec<2>::Zero());
-  bool touched = false;
-  for (int step = 0; step < 10000; ++step) {
-    soil.advance(cloud, no_force, soil.dt_dem());
-    touched = touched || soil.contact_count() > 0;
-    if (touched && soil.contact_count() == 0)
-      break;
-  }
-  REQUIRE(touched);
-  REQUIRE(soil.contact_count() == 0);
+  test::run_through_one_contact(soil, cloud);
   if (on_wall)
     return cloud.velocity[0].y() / v0;
   return (cloud.velocity[1].x() - cloud.velocity[0].x()) / v0;
